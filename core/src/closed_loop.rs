@@ -1,0 +1,188 @@
+//! The closed loop: true plant, observer, controller and reference as one ODE.
+
+use crate::{
+    AffineTerms, Controller, ControllerInput, DisturbanceObserver, EvalError, OdeState, Plant, Rate, Reference, Scalar,
+    System, TruePlant, vec_to_f64,
+};
+use nalgebra::SVector;
+
+/// The state of the whole closed loop: plant state, observer state and the
+/// controller's adaptive state, integrated together (SPEC §7).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoopState<T: Scalar, const N: usize, O, C> {
+    /// Plant state x.
+    pub x: SVector<T, N>,
+    /// Observer state (z for the NDO).
+    pub observer: O,
+    /// Controller state (adaptive estimates).
+    pub controller: C,
+}
+
+impl<T: Scalar, const N: usize, O: OdeState<T>, C: OdeState<T>> OdeState<T> for LoopState<T, N, O, C> {
+    #[inline]
+    fn add_scaled(&mut self, a: T, other: &Self) {
+        self.x.add_scaled(a, &other.x);
+        self.observer.add_scaled(a, &other.observer);
+        self.controller.add_scaled(a, &other.controller);
+    }
+    #[inline]
+    fn zeroed(&self) -> Self {
+        Self {
+            x: SVector::zeros(),
+            observer: self.observer.zeroed(),
+            controller: self.controller.zeroed(),
+        }
+    }
+    fn error_ratio(err: &Self, y0: &Self, y1: &Self, atol: T, rtol: T) -> T {
+        let a = SVector::<T, N>::error_ratio(&err.x, &y0.x, &y1.x, atol, rtol);
+        let b = O::error_ratio(&err.observer, &y0.observer, &y1.observer, atol, rtol);
+        let c = C::error_ratio(&err.controller, &y0.controller, &y1.controller, atol, rtol);
+        a.max(b).max(c)
+    }
+    #[inline]
+    fn is_finite(&self) -> bool {
+        self.x.is_finite() && self.observer.is_finite() && self.controller.is_finite()
+    }
+    #[inline]
+    fn dim(&self) -> usize {
+        N + self.observer.dim() + self.controller.dim()
+    }
+    fn for_each_component(&self, f: &mut dyn FnMut(T)) {
+        self.x.for_each_component(f);
+        self.observer.for_each_component(f);
+        self.controller.for_each_component(f);
+    }
+}
+
+/// The signals of the closed loop at one (t, state): what SPEC §8 records.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoopOutput<T: Scalar, const N: usize> {
+    /// x_d(t).
+    pub x_ref: SVector<T, N>,
+    /// Commanded u.
+    pub u: T,
+    /// The true disturbance d(t, x).
+    pub d: T,
+    /// The observer's estimate d̂ (None without observer).
+    pub d_hat: Option<T>,
+    /// The observer gain λ(x) (None without observer).
+    pub lambda: Option<T>,
+    /// σ (None without a sliding-mode controller).
+    pub sigma: Option<T>,
+}
+
+/// Plant, observer, controller and reference wired as one continuous-time
+/// system. At every evaluation (every integrator stage):
+///
+/// 1. the nominal terms f, g1, g2 at x;
+/// 2. the observer's estimate d̂, λ;
+/// 3. the reference x_d, ẋ_d;
+/// 4. the controller's u, σ and adaptive rates;
+/// 5. the true ẋ (nominal + Δf + g1 Δu + g2 d) and the observer's ż for the
+///    commanded u.
+///
+/// The simulator owns the [`LoopState`]; this value never changes.
+///
+/// `N` is the plant's state dimension.
+#[derive(Debug, Clone, Copy)]
+pub struct ClosedLoop<const N: usize, P, O, C, R> {
+    /// The simulated truth (its nominal model is what O and C see).
+    pub plant: P,
+    /// The disturbance observer.
+    pub observer: O,
+    /// The controller.
+    pub controller: C,
+    /// The reference trajectory.
+    pub reference: R,
+}
+
+impl<const N: usize, P, O, C, R> ClosedLoop<N, P, O, C, R> {
+    /// Wires the four parts.
+    pub fn new(plant: P, observer: O, controller: C, reference: R) -> Self {
+        Self {
+            plant,
+            observer,
+            controller,
+            reference,
+        }
+    }
+
+    /// The initial loop state for plant state `x0` and initial estimate
+    /// `d_hat0`: the observer state from [`DisturbanceObserver::initial_state`]
+    /// and the controller's initial state.
+    pub fn initial_state<T: Scalar>(&self, x0: SVector<T, N>, d_hat0: T) -> LoopState<T, N, O::State, C::State>
+    where
+        O: DisturbanceObserver<T, N>,
+        C: Controller<T, N>,
+    {
+        LoopState {
+            x: x0,
+            observer: self.observer.initial_state(&x0, d_hat0),
+            controller: self.controller.initial_state(),
+        }
+    }
+}
+
+fn non_finite<T: Scalar, const N: usize>(what: &'static str, t: T, x: &SVector<T, N>) -> EvalError {
+    EvalError::NonFiniteModel {
+        what,
+        t: crate::to_f64(t),
+        x: vec_to_f64(x),
+    }
+}
+
+impl<T, const N: usize, P, O, C, R> System<T> for ClosedLoop<N, P, O, C, R>
+where
+    T: Scalar,
+    P: TruePlant<T, N>,
+    O: DisturbanceObserver<T, N>,
+    C: Controller<T, N>,
+    R: Reference<T, N>,
+{
+    type State = LoopState<T, N, O::State, C::State>;
+    type Output = LoopOutput<T, N>;
+
+    #[inline]
+    fn rate(&self, t: T, s: &Self::State) -> Result<Rate<Self::State, Self::Output>, EvalError> {
+        let x = &s.x;
+        let terms: AffineTerms<T, N> = self.plant.nominal().terms(x);
+        if !terms.is_finite() {
+            return Err(non_finite("f, g1, g2", t, x));
+        }
+        let estimate = self.observer.estimate(t, x, &terms, &s.observer)?;
+        let reference = self.reference.at(t);
+        let action = self.controller.control(
+            &ControllerInput {
+                t,
+                x,
+                reference: &reference,
+                terms: &terms,
+                estimate,
+            },
+            &s.controller,
+        )?;
+        if !action.u.is_finite() {
+            return Err(non_finite("u", t, x));
+        }
+        let truth = self.plant.rate(t, x, &terms, action.u);
+        if !truth.x_dot.iter().all(|v| v.is_finite()) {
+            return Err(non_finite("true x_dot", t, x));
+        }
+        let observer = self.observer.derivative(t, x, &terms, &s.observer, action.u);
+        Ok(Rate {
+            derivative: LoopState {
+                x: truth.x_dot,
+                observer,
+                controller: action.state_rate,
+            },
+            output: LoopOutput {
+                x_ref: reference.state,
+                u: action.u,
+                d: truth.disturbance,
+                d_hat: estimate.map(|e| e.d_hat),
+                lambda: estimate.map(|e| e.lambda),
+                sigma: action.sigma,
+            },
+        })
+    }
+}

@@ -1,0 +1,220 @@
+//! The adaptive Dormand–Prince 5(4) method with error control.
+
+use crate::error::require_positive;
+use crate::state::offset;
+use crate::{EvalError, OdeState, ParameterError, Rate, Scalar, SimError, System, lit, to_f64};
+
+/// Settings of the Dormand–Prince 5(4) integrator.
+///
+/// A step is accepted when the embedded 4th-order error estimate `err`
+/// satisfies `max_i |err_i| / (atol + rtol·max(|y_i|, |y⁺_i|)) ≤ 1`
+/// ([`OdeState::error_ratio`]); the solution carried on is the 5th-order one
+/// (local extrapolation). The next step is `h · clamp(0.9·r^(−1/5), 0.2, 5)`.
+/// First-same-as-last: the last stage of an accepted step is the first of
+/// the next, so an accepted step costs six evaluations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DormandPrince45<T> {
+    atol: T,
+    rtol: T,
+    h_initial: T,
+    h_min: T,
+    h_max: T,
+}
+
+impl<T: Scalar> DormandPrince45<T> {
+    /// Creates the settings; every value must be finite and > 0, with
+    /// `h_min ≤ h_initial ≤ h_max`.
+    pub fn new(atol: T, rtol: T, h_initial: T, h_min: T, h_max: T) -> Result<Self, ParameterError> {
+        require_positive("atol", to_f64(atol))?;
+        require_positive("rtol", to_f64(rtol))?;
+        require_positive("h_initial", to_f64(h_initial))?;
+        require_positive("h_min", to_f64(h_min))?;
+        require_positive("h_max", to_f64(h_max))?;
+        if h_min > h_initial {
+            return Err(ParameterError::new(
+                "h_min",
+                to_f64(h_min),
+                format!("<= h_initial = {}", to_f64(h_initial)),
+            ));
+        }
+        if h_initial > h_max {
+            return Err(ParameterError::new(
+                "h_initial",
+                to_f64(h_initial),
+                format!("<= h_max = {}", to_f64(h_max)),
+            ));
+        }
+        Ok(Self {
+            atol,
+            rtol,
+            h_initial,
+            h_min,
+            h_max,
+        })
+    }
+
+    /// The absolute tolerance.
+    pub fn atol(&self) -> T {
+        self.atol
+    }
+
+    /// The relative tolerance.
+    pub fn rtol(&self) -> T {
+        self.rtol
+    }
+
+    /// Starts a stepper from these settings.
+    pub fn stepper<S: System<T>>(&self) -> DormandPrinceStepper<T, S> {
+        DormandPrinceStepper {
+            settings: *self,
+            h: self.h_initial,
+            first: None,
+            rejected: 0,
+        }
+    }
+}
+
+/// One accepted Dormand–Prince step.
+#[derive(Debug, Clone)]
+pub struct AcceptedStep<T, S, O> {
+    /// Time at the end of the step.
+    pub t: T,
+    /// State at the end of the step.
+    pub state: S,
+    /// Signals at the start of the step.
+    pub output_at_start: O,
+    /// Step size used.
+    pub h: T,
+}
+
+/// The running state of a Dormand–Prince integration: the proposed next step
+/// size and the cached first stage (FSAL).
+#[derive(Debug, Clone)]
+pub struct DormandPrinceStepper<T: Scalar, S: System<T>> {
+    settings: DormandPrince45<T>,
+    h: T,
+    first: Option<Rate<S::State, S::Output>>,
+    rejected: usize,
+}
+
+impl<T: Scalar, S: System<T>> DormandPrinceStepper<T, S> {
+    /// Number of rejected trial steps so far.
+    pub fn rejected(&self) -> usize {
+        self.rejected
+    }
+
+    /// Advances from `(t, y)` by one accepted step that does not pass `t_max`.
+    ///
+    /// The caller passes back the `state` and `t` it was given; the cached
+    /// first stage is valid only for that pair.
+    pub fn advance(
+        &mut self,
+        system: &S,
+        t: T,
+        y: &S::State,
+        t_max: T,
+    ) -> Result<AcceptedStep<T, S::State, S::Output>, SimError> {
+        let first = match self.first.take() {
+            Some(rate) => rate,
+            None => system.rate(t, y)?,
+        };
+        let s = &self.settings;
+        loop {
+            let remaining = t_max - t;
+            let mut h = self.h.min(s.h_max);
+            let last = h >= remaining;
+            if last {
+                h = remaining;
+            }
+            let (y_next, k7, err) = trial(system, t, y, &first.derivative, h)?;
+            let ratio = S::State::error_ratio(&err, y, &y_next, s.atol, s.rtol);
+            let ratio_f = to_f64(ratio);
+            if !ratio_f.is_finite() {
+                return Err(SimError::NonFiniteState { t: to_f64(t + h) });
+            }
+            let factor = if ratio_f == 0.0 {
+                5.0
+            } else {
+                (0.9 * ratio_f.powf(-0.2)).clamp(0.2, 5.0)
+            };
+            if ratio_f <= 1.0 {
+                let t_next = if last { t_max } else { t + h };
+                if !last {
+                    self.h = h * lit::<T>(factor);
+                }
+                self.first = Some(k7);
+                return Ok(AcceptedStep {
+                    t: t_next,
+                    state: y_next,
+                    output_at_start: first.output,
+                    h,
+                });
+            }
+            self.rejected += 1;
+            self.h = h * lit::<T>(factor);
+            if self.h < s.h_min {
+                return Err(SimError::StepSizeTooSmall {
+                    t: to_f64(t),
+                    h: to_f64(self.h),
+                    h_min: to_f64(s.h_min),
+                });
+            }
+        }
+    }
+}
+
+/// One trial step with the Butcher tableau of Dormand & Prince (1980).
+///
+/// Returns the 5th-order solution, the rate at it (the next step's first
+/// stage), and the error estimate with weights `b − b̂` (5th minus embedded
+/// 4th order).
+#[allow(clippy::type_complexity)]
+fn trial<T: Scalar, S: System<T>>(
+    system: &S,
+    t: T,
+    y: &S::State,
+    k1: &S::State,
+    h: T,
+) -> Result<(S::State, Rate<S::State, S::Output>, S::State), EvalError> {
+    let c = |v: f64| lit::<T>(v) * h;
+    let y2 = offset(y, c(1.0 / 5.0), k1);
+    let k2 = system.rate(t + c(1.0 / 5.0), &y2)?.derivative;
+
+    let mut y3 = offset(y, c(3.0 / 40.0), k1);
+    y3.add_scaled(c(9.0 / 40.0), &k2);
+    let k3 = system.rate(t + c(3.0 / 10.0), &y3)?.derivative;
+
+    let mut y4 = offset(y, c(44.0 / 45.0), k1);
+    y4.add_scaled(c(-56.0 / 15.0), &k2);
+    y4.add_scaled(c(32.0 / 9.0), &k3);
+    let k4 = system.rate(t + c(4.0 / 5.0), &y4)?.derivative;
+
+    let mut y5 = offset(y, c(19372.0 / 6561.0), k1);
+    y5.add_scaled(c(-25360.0 / 2187.0), &k2);
+    y5.add_scaled(c(64448.0 / 6561.0), &k3);
+    y5.add_scaled(c(-212.0 / 729.0), &k4);
+    let k5 = system.rate(t + c(8.0 / 9.0), &y5)?.derivative;
+
+    let mut y6 = offset(y, c(9017.0 / 3168.0), k1);
+    y6.add_scaled(c(-355.0 / 33.0), &k2);
+    y6.add_scaled(c(46732.0 / 5247.0), &k3);
+    y6.add_scaled(c(49.0 / 176.0), &k4);
+    y6.add_scaled(c(-5103.0 / 18656.0), &k5);
+    let k6 = system.rate(t + h, &y6)?.derivative;
+
+    let mut y7 = offset(y, c(35.0 / 384.0), k1);
+    y7.add_scaled(c(500.0 / 1113.0), &k3);
+    y7.add_scaled(c(125.0 / 192.0), &k4);
+    y7.add_scaled(c(-2187.0 / 6784.0), &k5);
+    y7.add_scaled(c(11.0 / 84.0), &k6);
+    let last = system.rate(t + h, &y7)?;
+
+    let mut err = k1.zeroed();
+    err.add_scaled(c(71.0 / 57600.0), k1);
+    err.add_scaled(c(-71.0 / 16695.0), &k3);
+    err.add_scaled(c(71.0 / 1920.0), &k4);
+    err.add_scaled(c(-17253.0 / 339200.0), &k5);
+    err.add_scaled(c(22.0 / 525.0), &k6);
+    err.add_scaled(c(-1.0 / 40.0), &last.derivative);
+    Ok((y7, last, err))
+}

@@ -1,0 +1,121 @@
+//! Typed errors: every variant names the parameter or the condition that failed.
+
+use thiserror::Error;
+
+/// A parameter given to a constructor broke its bound.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("invalid parameter `{name}` = {value}: must be {bound}")]
+pub struct ParameterError {
+    /// The parameter's name as the user wrote it (`eta`, `phi`, `c[1]`, …).
+    pub name: String,
+    /// The offending value.
+    pub value: f64,
+    /// The bound it broke, in words (`> 0`, `finite`, `>= 1/4`, …).
+    pub bound: String,
+}
+
+impl ParameterError {
+    /// Builds the error for parameter `name` with `value` that broke `bound`.
+    pub fn new(name: impl Into<String>, value: f64, bound: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            value,
+            bound: bound.into(),
+        }
+    }
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub fn require_positive(name: &str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(ParameterError::new(name, value, "finite and > 0"))
+    }
+}
+
+/// Checks that `value` is finite and not negative.
+pub fn require_non_negative(name: &str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(ParameterError::new(name, value, "finite and >= 0"))
+    }
+}
+
+/// Checks that `value` is finite.
+pub fn require_finite(name: &str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(ParameterError::new(name, value, "finite"))
+    }
+}
+
+/// A failure while evaluating the closed loop at some time and state.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum EvalError {
+    /// The control gain |cᵀg1(x)| fell below the controller's threshold: the
+    /// input has (almost) no authority over σ, and eq. (14) would divide by ~0.
+    #[error("lost control authority at t = {t}: |c^T g1(x)| = {gain:e} < {threshold:e} at x = {x:?}")]
+    LostControlAuthority {
+        /// Time of the evaluation (an integrator stage time).
+        t: f64,
+        /// State at which it happened.
+        x: Vec<f64>,
+        /// The value of |cᵀg1(x)|.
+        gain: f64,
+        /// The controller's threshold.
+        threshold: f64,
+    },
+    /// The observer gain λ(x) = l(x) g2(x) of eq. (13) is not positive.
+    #[error("observer gain lambda(x) = l(x) g2(x) = {lambda:e} is not > 0 at t = {t}, x = {x:?}")]
+    ObserverGainNotPositive {
+        /// Time of the evaluation.
+        t: f64,
+        /// State at which it happened.
+        x: Vec<f64>,
+        /// The value of λ(x).
+        lambda: f64,
+    },
+    /// A model term (f, g1, g2, Δf, d, …) is not finite at this state.
+    #[error("model term `{what}` is not finite at t = {t}, x = {x:?}")]
+    NonFiniteModel {
+        /// Which term.
+        what: &'static str,
+        /// Time of the evaluation.
+        t: f64,
+        /// State at which it happened.
+        x: Vec<f64>,
+    },
+}
+
+/// A failure of a simulation run.
+#[derive(Debug, Error)]
+pub enum SimError {
+    /// The closed loop could not be evaluated.
+    #[error(transparent)]
+    Eval(#[from] EvalError),
+    /// The integrated state stopped being finite.
+    #[error("the state is not finite after the step to t = {t}")]
+    NonFiniteState {
+        /// Time at the end of the failed step.
+        t: f64,
+    },
+    /// The adaptive integrator needed a step below its minimum.
+    #[error("step size {h:e} fell below the minimum {h_min:e} at t = {t}")]
+    StepSizeTooSmall {
+        /// Time where it happened.
+        t: f64,
+        /// The step size it wanted.
+        h: f64,
+        /// The configured minimum.
+        h_min: f64,
+    },
+    /// A bad run setting (horizon, step, record interval).
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    /// The recorder failed (for example, a disk write).
+    #[error("recorder failed: {0}")]
+    Record(#[from] std::io::Error),
+}

@@ -1,0 +1,78 @@
+//! # dobc-core
+//!
+//! The bottom of the dobc workspace: the scalar bound, the plant and truth
+//! models, the component traits of a disturbance-observer-based sliding-mode
+//! controller, the integrators, and the closed-loop simulation.
+//!
+//! The system class (Chen & Chen 2010, eqs. 1 and 20):
+//!
+//! ```text
+//! ẋ = f(x) + Δf(x) + g1(x) (u + Δu(x, t)) + g2(x) d,   y = x1
+//! ```
+//!
+//! A controller and an observer see the nominal [`Plant`] (f, g1, g2); the
+//! simulated truth ([`Truth`]) adds what they do not know. A stateful
+//! component (observer, adaptive law) exposes its state type and its
+//! derivative; [`ClosedLoop`] wires plant, observer, controller and reference
+//! into one [`System`], so the whole loop is one ODE integrated by [`Rk4`]
+//! or [`DormandPrince45`] with the controller evaluated at every stage.
+//!
+//! Everything is generic over `T: `[`Scalar`] (f32, f64, dual numbers) and
+//! over the state size `N` by const generics; nothing on the per-step path
+//! allocates or goes through a trait object.
+//!
+//! ```
+//! use dobc_core::{DormandPrince45, Rate, System, EvalError, RunSettings, Integrator, simulate, Discard};
+//! use nalgebra::Vector1;
+//!
+//! /// ẏ = −y.
+//! struct Decay;
+//! impl System<f64> for Decay {
+//!     type State = Vector1<f64>;
+//!     type Output = ();
+//!     fn rate(&self, _t: f64, y: &Vector1<f64>) -> Result<Rate<Vector1<f64>, ()>, EvalError> {
+//!         Ok(Rate { derivative: -y, output: () })
+//!     }
+//! }
+//! let settings = RunSettings::rk4(1.0, 1e-3).unwrap();
+//! let end = simulate(&Decay, Vector1::new(1.0), &settings, &mut Discard).unwrap();
+//! assert!((end.state[0] - (-1.0f64).exp()).abs() < 1e-12);
+//! ```
+
+mod closed_loop;
+mod controller;
+mod dormand_prince;
+mod error;
+mod hurwitz;
+mod observer;
+mod plant;
+mod reference;
+mod rk4;
+mod scalar;
+mod simulate;
+mod state;
+mod surface;
+mod switching;
+mod system;
+mod truth;
+
+pub use closed_loop::{ClosedLoop, LoopOutput, LoopState};
+pub use controller::{ControlAction, Controller, ControllerInput, ZeroInput};
+pub use dormand_prince::{AcceptedStep, DormandPrince45, DormandPrinceStepper};
+pub use error::{EvalError, ParameterError, SimError, require_finite, require_non_negative, require_positive};
+pub use hurwitz::{HurwitzError, routh_hurwitz};
+pub use observer::{DisturbanceObserver, Estimate};
+pub use plant::{AffineTerms, Plant};
+pub use reference::{ConstantReference, FnReference, Reference, ReferencePoint, SinusoidalReference};
+pub use rk4::Rk4;
+pub use scalar::{Scalar, lit, to_f64, vec_to_f64};
+pub use simulate::{Discard, Integrator, Recorder, RunEnd, RunSettings, simulate};
+pub use state::{OdeState, offset};
+pub use surface::{LinearSurface, SlidingSurface};
+pub use switching::{Saturation, Sign, Switching, SwitchingLaw};
+pub use system::{Rate, System};
+pub use truth::{
+    Disturbance, InputUncertainty, ModelError, NoInputUncertainty, NoModelError, TruePlant, TrueRate, Truth,
+};
+
+pub use nalgebra;

@@ -1,0 +1,63 @@
+//! The classical fixed-step Runge–Kutta method of order 4.
+
+use crate::state::offset;
+use crate::{EvalError, OdeState, Scalar, System, lit};
+
+/// Classical RK4: for `ẏ = F(t, y)` and step `h`,
+///
+/// ```text
+/// k1 = F(t, y)
+/// k2 = F(t + h/2, y + h/2 k1)
+/// k3 = F(t + h/2, y + h/2 k2)
+/// k4 = F(t + h,   y + h k3)
+/// y⁺ = y + h/6 (k1 + 2 k2 + 2 k3 + k4)
+/// ```
+///
+/// The system (controller, observer, adaptive laws included) is evaluated at
+/// all four stages: the continuous-time closed loop of SPEC §7. A step works on
+/// stack values only; nothing is allocated.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Rk4;
+
+impl Rk4 {
+    /// One step of size `h` from `(t, y)`.
+    ///
+    /// Returns the new state and the signals of the first stage (the output at
+    /// `(t, y)` itself). A stage that cannot be evaluated ends the step with
+    /// that stage's error.
+    pub fn step<T: Scalar, S: System<T>>(
+        &self,
+        system: &S,
+        t: T,
+        y: &S::State,
+        h: T,
+    ) -> Result<(S::State, S::Output), EvalError> {
+        let first = system.rate(t, y)?;
+        let next = self.step_from(system, t, y, &first.derivative, h)?;
+        Ok((next, first.output))
+    }
+
+    /// One step of size `h` from `(t, y)` whose first stage `k1 = F(t, y)`
+    /// the caller has already evaluated (to record its signals).
+    pub fn step_from<T: Scalar, S: System<T>>(
+        &self,
+        system: &S,
+        t: T,
+        y: &S::State,
+        k1: &S::State,
+        h: T,
+    ) -> Result<S::State, EvalError> {
+        let half = h * lit::<T>(0.5);
+        let k2 = system.rate(t + half, &offset(y, half, k1))?.derivative;
+        let k3 = system.rate(t + half, &offset(y, half, &k2))?.derivative;
+        let k4 = system.rate(t + h, &offset(y, h, &k3))?.derivative;
+        let sixth = h / lit::<T>(6.0);
+        let third = h / lit::<T>(3.0);
+        let mut next = y.clone();
+        next.add_scaled(sixth, k1);
+        next.add_scaled(third, &k2);
+        next.add_scaled(third, &k3);
+        next.add_scaled(sixth, &k4);
+        Ok(next)
+    }
+}

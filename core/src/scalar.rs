@@ -1,0 +1,35 @@
+//! The one scalar bound used throughout dobc.
+
+use nalgebra::RealField;
+
+/// The scalar type of every dobc computation: `f32`, `f64`, or any other
+/// `nalgebra::RealField + Copy` type (for example a dual number, so that the
+/// same generic code yields exact directional derivatives).
+///
+/// Declared once, with a blanket implementation, in the manner of argmin's
+/// `ArgminFloat`: downstream code writes `T: Scalar` and nothing else.
+pub trait Scalar: RealField + Copy {}
+
+impl<T: RealField + Copy> Scalar for T {}
+
+/// Converts an `f64` literal or parameter into the scalar type `T`.
+///
+/// This is `nalgebra::convert`, named for what it does here.
+#[inline]
+pub fn lit<T: Scalar>(value: f64) -> T {
+    nalgebra::convert(value)
+}
+
+/// Converts a scalar to `f64` for reporting (error messages, records).
+///
+/// For types that carry more than a value (dual numbers) this is the value
+/// part; a type without an `f64` image reports NaN.
+#[inline]
+pub fn to_f64<T: Scalar>(value: T) -> f64 {
+    value.to_subset().unwrap_or(f64::NAN)
+}
+
+/// Converts a vector to `f64` values for reporting.
+pub fn vec_to_f64<T: Scalar, const N: usize>(x: &nalgebra::SVector<T, N>) -> Vec<f64> {
+    x.iter().map(|v| to_f64(*v)).collect()
+}

@@ -1,0 +1,281 @@
+//! Running a system over a horizon and handing each step to a recorder.
+
+use crate::{DormandPrince45, ParameterError, Rk4, Scalar, SimError, System, error::require_positive, to_f64};
+
+/// Which integrator a run uses.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Integrator<T> {
+    /// Fixed-step RK4 with step `h` (SPEC §7: h = 1e-3).
+    Rk4 {
+        /// Step size.
+        h: T,
+    },
+    /// Adaptive Dormand–Prince 5(4).
+    DormandPrince45(DormandPrince45<T>),
+}
+
+/// Horizon, integrator and record interval of a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunSettings<T> {
+    /// Start time.
+    pub t0: T,
+    /// End time (> t0).
+    pub t_end: T,
+    /// The integrator.
+    pub integrator: Integrator<T>,
+    /// Record every K-th step (K ≥ 1); the last step is always recorded.
+    pub record_every: usize,
+}
+
+impl<T: Scalar> RunSettings<T> {
+    /// Fixed-step RK4 from 0 to `t_end` with step `h`, recording every step.
+    pub fn rk4(t_end: T, h: T) -> Result<Self, ParameterError> {
+        let s = Self {
+            t0: T::zero(),
+            t_end,
+            integrator: Integrator::Rk4 { h },
+            record_every: 1,
+        };
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Checks the horizon, step and record interval.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        crate::error::require_finite("t0", to_f64(self.t0))?;
+        let span = to_f64(self.t_end) - to_f64(self.t0);
+        if !(span.is_finite() && span > 0.0) {
+            return Err(ParameterError::new(
+                "t_end",
+                to_f64(self.t_end),
+                format!("finite and > t0 = {}", to_f64(self.t0)),
+            ));
+        }
+        if let Integrator::Rk4 { h } = self.integrator {
+            require_positive("dt", to_f64(h))?;
+            if to_f64(h) > span {
+                return Err(ParameterError::new("dt", to_f64(h), format!("<= t_end - t0 = {span}")));
+            }
+        }
+        if self.record_every == 0 {
+            return Err(ParameterError::new("record_every", 0.0, ">= 1"));
+        }
+        Ok(())
+    }
+}
+
+/// Receives the recorded steps of a run (argmin's `Observe`, for runs).
+///
+/// `record` is called with the time, the state and the signals at that state.
+pub trait Recorder<T, S, O> {
+    /// Records one row.
+    fn record(&mut self, t: T, state: &S, output: &O) -> std::io::Result<()>;
+}
+
+impl<T, S, O, F: FnMut(T, &S, &O) -> std::io::Result<()>> Recorder<T, S, O> for F {
+    #[inline]
+    fn record(&mut self, t: T, state: &S, output: &O) -> std::io::Result<()> {
+        self(t, state, output)
+    }
+}
+
+/// A recorder that keeps nothing.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Discard;
+
+impl<T, S, O> Recorder<T, S, O> for Discard {
+    #[inline]
+    fn record(&mut self, _t: T, _state: &S, _output: &O) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+/// Where a completed run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunEnd<T, S, O> {
+    /// Final time (t_end).
+    pub t: T,
+    /// Final state.
+    pub state: S,
+    /// Signals at the final state.
+    pub output: O,
+    /// Accepted integration steps.
+    pub steps: usize,
+    /// Rows handed to the recorder.
+    pub rows: usize,
+}
+
+/// Row bookkeeping shared by the fixed-step and adaptive drivers: every K-th
+/// step is recorded; the most recent unrecorded row is kept so that the last
+/// one can always be written, also when a run ends in an error.
+struct Rows<'r, T, S, O, R: Recorder<T, S, O>> {
+    recorder: &'r mut R,
+    every: usize,
+    rows: usize,
+    pending: Option<(T, S, O)>,
+}
+
+impl<T: Copy, S: Clone, O: Clone, R: Recorder<T, S, O>> Rows<'_, T, S, O, R> {
+    fn push(&mut self, step: usize, t: T, state: &S, output: &O) -> std::io::Result<()> {
+        if step % self.every == 0 {
+            self.pending = None;
+            self.rows += 1;
+            self.recorder.record(t, state, output)
+        } else {
+            self.pending = Some((t, state.clone(), output.clone()));
+            Ok(())
+        }
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        if let Some((t, s, o)) = self.pending.take() {
+            self.rows += 1;
+            self.recorder.record(t, &s, &o)?;
+        }
+        Ok(())
+    }
+
+    /// Ends a failed run: writes the last evaluated row, then returns `err`.
+    fn fail<V>(&mut self, err: SimError) -> Result<V, SimError> {
+        self.flush()?;
+        Err(err)
+    }
+}
+
+/// Simulates `system` from `y0` over `settings`, handing rows to `recorder`.
+///
+/// Each step's first stage is the evaluation at the step's own (t, y), so the
+/// signals recorded there are the controller's output at the recorded state
+/// (SPEC §8) at no extra cost. With RK4 the times are `t0 + n·h` (not an
+/// accumulated sum), and the last step ends exactly at `t_end`. A run that
+/// fails writes its record up to the last state it could evaluate, then
+/// returns the error.
+pub fn simulate<T, S, R>(
+    system: &S,
+    y0: S::State,
+    settings: &RunSettings<T>,
+    recorder: &mut R,
+) -> Result<RunEnd<T, S::State, S::Output>, SimError>
+where
+    T: Scalar,
+    S: System<T>,
+    R: Recorder<T, S::State, S::Output>,
+{
+    settings.validate()?;
+    let mut rows = Rows {
+        recorder,
+        every: settings.record_every,
+        rows: 0,
+        pending: None,
+    };
+    let (t, y, steps) = match settings.integrator {
+        Integrator::Rk4 { h } => run_rk4(system, y0, settings, h, &mut rows)?,
+        Integrator::DormandPrince45(dp) => run_dormand_prince(system, y0, settings, &dp, &mut rows)?,
+    };
+    match system.rate(t, &y) {
+        Ok(last) => {
+            rows.pending = None;
+            rows.rows += 1;
+            rows.recorder.record(t, &y, &last.output)?;
+            Ok(RunEnd {
+                t,
+                state: y,
+                output: last.output,
+                steps,
+                rows: rows.rows,
+            })
+        }
+        Err(e) => rows.fail(e.into()),
+    }
+}
+
+type Driven<T, S> = (T, S, usize);
+
+fn run_rk4<T, S, R>(
+    system: &S,
+    y0: S::State,
+    settings: &RunSettings<T>,
+    h: T,
+    rows: &mut Rows<'_, T, S::State, S::Output, R>,
+) -> Result<Driven<T, S::State>, SimError>
+where
+    T: Scalar,
+    S: System<T>,
+    R: Recorder<T, S::State, S::Output>,
+{
+    use crate::OdeState;
+    let span = settings.t_end - settings.t0;
+    // Whole steps, unless the horizon is not a multiple of h (within 1e-9 h),
+    // in which case one shorter last step ends the run at t_end.
+    let ratio = to_f64(span) / to_f64(h);
+    let n_steps = if (ratio - ratio.round()).abs() < 1e-9 {
+        ratio.round() as usize
+    } else {
+        ratio.ceil() as usize
+    };
+    let time = |n: usize| {
+        if n == n_steps {
+            settings.t_end
+        } else {
+            settings.t0 + h * crate::lit::<T>(n as f64)
+        }
+    };
+    let mut y = y0;
+    for n in 0..n_steps {
+        let t = time(n);
+        let first = match system.rate(t, &y) {
+            Ok(r) => r,
+            Err(e) => return rows.fail(e.into()),
+        };
+        rows.push(n, t, &y, &first.output)?;
+        let t_next = time(n + 1);
+        let next = match Rk4.step_from(system, t, &y, &first.derivative, t_next - t) {
+            Ok(next) => next,
+            Err(e) => {
+                // Write the row just evaluated even when K skips it.
+                if rows.pending.is_none() && n % rows.every != 0 {
+                    rows.pending = Some((t, y.clone(), first.output));
+                }
+                return rows.fail(e.into());
+            }
+        };
+        if !next.is_finite() {
+            return rows.fail(SimError::NonFiniteState { t: to_f64(t_next) });
+        }
+        y = next;
+    }
+    Ok((settings.t_end, y, n_steps))
+}
+
+fn run_dormand_prince<T, S, R>(
+    system: &S,
+    y0: S::State,
+    settings: &RunSettings<T>,
+    dp: &DormandPrince45<T>,
+    rows: &mut Rows<'_, T, S::State, S::Output, R>,
+) -> Result<Driven<T, S::State>, SimError>
+where
+    T: Scalar,
+    S: System<T>,
+    R: Recorder<T, S::State, S::Output>,
+{
+    use crate::OdeState;
+    let mut stepper = dp.stepper::<S>();
+    let mut t = settings.t0;
+    let mut y = y0;
+    let mut n = 0;
+    while t < settings.t_end {
+        let step = match stepper.advance(system, t, &y, settings.t_end) {
+            Ok(s) => s,
+            Err(e) => return rows.fail(e),
+        };
+        rows.push(n, t, &y, &step.output_at_start)?;
+        if !step.state.is_finite() {
+            return rows.fail(SimError::NonFiniteState { t: to_f64(step.t) });
+        }
+        t = step.t;
+        y = step.state;
+        n += 1;
+    }
+    Ok((t, y, n))
+}

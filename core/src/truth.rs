@@ -1,0 +1,141 @@
+//! The simulated truth: the nominal model plus what the controller does not know.
+//!
+//! ```text
+//! ẋ = f(x) + Δf(x) + g1(x) (u + Δu(x, t)) + g2(x) d(t, x)      (1), (20)
+//! ```
+
+use crate::{AffineTerms, Plant, Scalar};
+use nalgebra::SVector;
+
+/// An external disturbance d(t, x) entering through g2 (eq. 1).
+pub trait Disturbance<T: Scalar, const N: usize> {
+    /// The disturbance at time `t` and state `x`.
+    fn value(&self, t: T, x: &SVector<T, N>) -> T;
+}
+
+/// A modelling error Δf(x) (eq. 20).
+pub trait ModelError<T: Scalar, const N: usize> {
+    /// The modelling error at state `x`.
+    fn value(&self, x: &SVector<T, N>) -> SVector<T, N>;
+}
+
+/// An input uncertainty Δu(x, t) entering through g1 (eq. 20).
+pub trait InputUncertainty<T: Scalar, const N: usize> {
+    /// The input uncertainty at time `t` and state `x`.
+    fn value(&self, t: T, x: &SVector<T, N>) -> T;
+}
+
+/// No modelling error: Δf ≡ 0.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct NoModelError;
+
+impl<T: Scalar, const N: usize> ModelError<T, N> for NoModelError {
+    #[inline]
+    fn value(&self, _x: &SVector<T, N>) -> SVector<T, N> {
+        SVector::zeros()
+    }
+}
+
+/// No input uncertainty: Δu ≡ 0.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct NoInputUncertainty;
+
+impl<T: Scalar, const N: usize> InputUncertainty<T, N> for NoInputUncertainty {
+    #[inline]
+    fn value(&self, _t: T, _x: &SVector<T, N>) -> T {
+        T::zero()
+    }
+}
+
+/// What the true plant does at one (t, x, u).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrueRate<T: Scalar, const N: usize> {
+    /// ẋ of the true plant.
+    pub x_dot: SVector<T, N>,
+    /// The disturbance d(t, x) that acted.
+    pub disturbance: T,
+}
+
+/// A simulated true plant: its nominal model and what it adds to it.
+pub trait TruePlant<T: Scalar, const N: usize> {
+    /// The nominal model the controller and observer are given.
+    type Nominal: Plant<T, N>;
+
+    /// The nominal model.
+    fn nominal(&self) -> &Self::Nominal;
+
+    /// The true ẋ, given the nominal terms already evaluated at `x`.
+    fn rate(&self, t: T, x: &SVector<T, N>, nominal: &AffineTerms<T, N>, u: T) -> TrueRate<T, N>;
+}
+
+/// The truth built from composable pieces: nominal model `P`, modelling
+/// error `Df`, input uncertainty `Du`, disturbance `D` (eq. 20).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Truth<P, D, Df = NoModelError, Du = NoInputUncertainty> {
+    /// The nominal model (f, g1, g2).
+    pub nominal: P,
+    /// The disturbance d(t, x).
+    pub disturbance: D,
+    /// The modelling error Δf(x).
+    pub model_error: Df,
+    /// The input uncertainty Δu(x, t).
+    pub input_uncertainty: Du,
+}
+
+impl<P, D> Truth<P, D> {
+    /// A truth that is the nominal model plus a disturbance (eq. 1).
+    pub fn new(nominal: P, disturbance: D) -> Self {
+        Self {
+            nominal,
+            disturbance,
+            model_error: NoModelError,
+            input_uncertainty: NoInputUncertainty,
+        }
+    }
+}
+
+impl<P, D, Df, Du> Truth<P, D, Df, Du> {
+    /// Adds a modelling error Δf (eq. 20).
+    pub fn with_model_error<Df2>(self, model_error: Df2) -> Truth<P, D, Df2, Du> {
+        Truth {
+            nominal: self.nominal,
+            disturbance: self.disturbance,
+            model_error,
+            input_uncertainty: self.input_uncertainty,
+        }
+    }
+
+    /// Adds an input uncertainty Δu (eq. 20).
+    pub fn with_input_uncertainty<Du2>(self, input_uncertainty: Du2) -> Truth<P, D, Df, Du2> {
+        Truth {
+            nominal: self.nominal,
+            disturbance: self.disturbance,
+            model_error: self.model_error,
+            input_uncertainty,
+        }
+    }
+}
+
+impl<T, const N: usize, P, D, Df, Du> TruePlant<T, N> for Truth<P, D, Df, Du>
+where
+    T: Scalar,
+    P: Plant<T, N>,
+    D: Disturbance<T, N>,
+    Df: ModelError<T, N>,
+    Du: InputUncertainty<T, N>,
+{
+    type Nominal = P;
+
+    #[inline]
+    fn nominal(&self) -> &P {
+        &self.nominal
+    }
+
+    #[inline]
+    fn rate(&self, t: T, x: &SVector<T, N>, nominal: &AffineTerms<T, N>, u: T) -> TrueRate<T, N> {
+        let d = self.disturbance.value(t, x);
+        let du = self.input_uncertainty.value(t, x);
+        let x_dot = nominal.f + self.model_error.value(x) + nominal.g1 * (u + du) + nominal.g2 * d;
+        TrueRate { x_dot, disturbance: d }
+    }
+}

@@ -1,0 +1,139 @@
+//! Integrator accuracy on ODEs with known solutions.
+
+use dobc_core::nalgebra::{Vector1, Vector2};
+use dobc_core::{DormandPrince45, EvalError, Integrator, Rate, RunSettings, System, simulate};
+
+/// ẏ = y cos t, y(0) = 1, solution y = exp(sin t).
+struct ExpSin;
+
+impl System<f64> for ExpSin {
+    type State = Vector1<f64>;
+    type Output = ();
+    fn rate(&self, t: f64, y: &Vector1<f64>) -> Result<Rate<Vector1<f64>, ()>, EvalError> {
+        Ok(Rate {
+            derivative: y * t.cos(),
+            output: (),
+        })
+    }
+}
+
+/// Harmonic oscillator ÿ = −ω² y, solution cos(ωt), −ω sin(ωt).
+struct Oscillator {
+    omega: f64,
+}
+
+impl System<f64> for Oscillator {
+    type State = Vector2<f64>;
+    type Output = ();
+    fn rate(&self, _t: f64, y: &Vector2<f64>) -> Result<Rate<Vector2<f64>, ()>, EvalError> {
+        Ok(Rate {
+            derivative: Vector2::new(y[1], -self.omega * self.omega * y[0]),
+            output: (),
+        })
+    }
+}
+
+fn rk4_error(h: f64) -> f64 {
+    let settings = RunSettings::rk4(2.0, h).unwrap();
+    let end = simulate(&ExpSin, Vector1::new(1.0), &settings, &mut dobc_core::Discard).unwrap();
+    (end.state[0] - 2.0f64.sin().exp()).abs()
+}
+
+#[test]
+fn rk4_is_fourth_order() {
+    let errors: Vec<f64> = [0.1, 0.05, 0.025, 0.0125].iter().map(|&h| rk4_error(h)).collect();
+    for pair in errors.windows(2) {
+        let ratio = pair[0] / pair[1];
+        assert!(
+            (14.0..18.5).contains(&ratio),
+            "error ratio {ratio} when h halves (errors {errors:?})"
+        );
+    }
+}
+
+#[test]
+fn rk4_lands_on_t_end_with_a_short_last_step() {
+    let settings = RunSettings::rk4(1.05, 0.1).unwrap();
+    let mut times = Vec::new();
+    let end = simulate(
+        &ExpSin,
+        Vector1::new(1.0),
+        &settings,
+        &mut |t: f64, _: &Vector1<f64>, _: &()| {
+            times.push(t);
+            Ok(())
+        },
+    )
+    .unwrap();
+    assert_eq!(end.steps, 11);
+    assert_eq!(*times.last().unwrap(), 1.05);
+    assert_eq!(times.len(), 12);
+    assert!((end.state[0] - 1.05f64.sin().exp()).abs() < 1e-6);
+}
+
+fn dp45_error(tol: f64) -> (f64, usize) {
+    let dp = DormandPrince45::new(tol, tol, 1e-3, 1e-12, 1.0).unwrap();
+    let settings = RunSettings {
+        t0: 0.0,
+        t_end: 10.0,
+        integrator: Integrator::DormandPrince45(dp),
+        record_every: 1,
+    };
+    let sys = Oscillator { omega: 2.0 };
+    let end = simulate(&sys, Vector2::new(1.0, 0.0), &settings, &mut dobc_core::Discard).unwrap();
+    let exact = Vector2::new((20.0f64).cos(), -2.0 * (20.0f64).sin());
+    ((end.state - exact).amax(), end.steps)
+}
+
+#[test]
+fn dormand_prince_meets_its_tolerance() {
+    // Local error per step is held below tol; over ~ten oscillation periods the
+    // global error stays within a small multiple of the tolerance.
+    for tol in [1e-6, 1e-8, 1e-10] {
+        let (err, steps) = dp45_error(tol);
+        assert!(err < 20.0 * tol, "tol {tol}: global error {err:e} after {steps} steps");
+    }
+    // And tightening the tolerance 100x must buy accuracy.
+    let (coarse, n_coarse) = dp45_error(1e-6);
+    let (fine, n_fine) = dp45_error(1e-8);
+    assert!(fine < coarse / 20.0, "{coarse:e} -> {fine:e}");
+    assert!(n_fine > n_coarse);
+}
+
+#[test]
+fn dormand_prince_rejects_bad_settings() {
+    let e = DormandPrince45::new(0.0, 1e-6, 1e-3, 1e-9, 1.0).unwrap_err();
+    assert_eq!(e.name, "atol");
+    let e = DormandPrince45::new(1e-6, 1e-6, 1e-3, 1e-2, 1.0).unwrap_err();
+    assert_eq!(e.name, "h_min");
+}
+
+#[test]
+fn bad_run_settings_are_rejected() {
+    assert_eq!(RunSettings::rk4(1.0, 0.0).unwrap_err().name, "dt");
+    assert_eq!(RunSettings::rk4(-1.0, 0.1).unwrap_err().name, "t_end");
+    assert_eq!(RunSettings::rk4(1.0, 2.0).unwrap_err().name, "dt");
+}
+
+#[test]
+fn record_every_keeps_the_last_row() {
+    let mut settings = RunSettings::rk4(1.0, 0.1).unwrap();
+    settings.record_every = 3;
+    let mut times = Vec::new();
+    simulate(
+        &ExpSin,
+        Vector1::new(1.0),
+        &settings,
+        &mut |t: f64, _: &Vector1<f64>, _: &()| {
+            times.push(t);
+            Ok(())
+        },
+    )
+    .unwrap();
+    // steps 0, 3, 6, 9 and the final t = 1.0
+    let expected = [0.0, 0.30000000000000004, 0.6000000000000001, 0.9, 1.0];
+    assert_eq!(times.len(), expected.len(), "{times:?}");
+    for (a, b) in times.iter().zip(expected) {
+        assert!((a - b).abs() < 1e-15);
+    }
+}
