@@ -64,12 +64,17 @@ impl<T: Scalar> RunSettings<T> {
     }
 }
 
-/// Receives the recorded steps of a run (argmin's `Observe`, for runs).
+/// Receives the steps of a run (argmin's `Observe`, for runs).
 ///
-/// `record` is called with the time, the state and the signals at that state.
+/// [`Recorder::observe`] sees every step (for metrics at full resolution);
+/// [`Recorder::record`] only the rows due by [`RunSettings::record_every`]
+/// and the last one. Both get the time, the state and the signals there.
 pub trait Recorder<T, S, O> {
     /// Records one row.
     fn record(&mut self, t: T, state: &S, output: &O) -> std::io::Result<()>;
+
+    /// Sees every evaluated step, recorded or not, before `record`.
+    fn observe(&mut self, _t: T, _state: &S, _output: &O) {}
 }
 
 impl<T, S, O, F: FnMut(T, &S, &O) -> std::io::Result<()>> Recorder<T, S, O> for F {
@@ -117,6 +122,7 @@ struct Rows<'r, T, S, O, R: Recorder<T, S, O>> {
 
 impl<T: Copy, S: Clone, O: Clone, R: Recorder<T, S, O>> Rows<'_, T, S, O, R> {
     fn push(&mut self, step: usize, t: T, state: &S, output: &O) -> std::io::Result<()> {
+        self.recorder.observe(t, state, output);
         if step % self.every == 0 {
             self.pending = None;
             self.rows += 1;
@@ -175,6 +181,7 @@ where
     match system.rate(t, &y) {
         Ok(last) => {
             rows.pending = None;
+            rows.recorder.observe(t, &y, &last.output);
             rows.rows += 1;
             rows.recorder.record(t, &y, &last.output)?;
             Ok(RunEnd {

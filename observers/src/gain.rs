@@ -1,0 +1,77 @@
+//! The design function p(x) of the NDO and its gradient l(x) = ∂p/∂x (eq. 10).
+
+use dobc_core::nalgebra::SVector;
+use dobc_core::{ParameterError, Scalar, require_finite, to_f64};
+
+/// An observer design function p(x) with its gradient l(x) = ∂p/∂x (eq. 10).
+///
+/// The observer error obeys d̃̇ = −λ(x) d̃ with λ(x) = l(x) g2(x) (eq. 13), so
+/// p must be chosen with λ(x) > 0 where the loop goes; [`crate::Ndo`]
+/// checks it at every evaluation.
+pub trait ObserverGain<T: Scalar, const N: usize> {
+    /// p(x).
+    fn p(&self, x: &SVector<T, N>) -> T;
+    /// l(x) = ∂p/∂x, as a column vector.
+    fn l(&self, x: &SVector<T, N>) -> SVector<T, N>;
+}
+
+/// p(x) = lᵀx, l constant: Example 1 uses l = [0, 1] (p = x2, λ = 1),
+/// Example 2 l = [0, 10] (p = 10 x2, λ = 10; SPEC §7).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearGain<T: Scalar, const N: usize> {
+    l: SVector<T, N>,
+}
+
+impl<T: Scalar, const N: usize> LinearGain<T, N> {
+    /// p(x) = lᵀx with every lᵢ finite.
+    pub fn new(l: SVector<T, N>) -> Result<Self, ParameterError> {
+        for (i, v) in l.iter().enumerate() {
+            require_finite(&format!("l[{}]", i + 1), to_f64(*v))?;
+        }
+        Ok(Self { l })
+    }
+
+    /// p(x) = k · x_N (the last state, where g2 = e_N acts): λ = k.
+    pub fn on_last_state(k: T) -> Result<Self, ParameterError> {
+        let mut l = SVector::<T, N>::zeros();
+        l[N - 1] = k;
+        Self::new(l)
+    }
+}
+
+impl<T: Scalar, const N: usize> ObserverGain<T, N> for LinearGain<T, N> {
+    #[inline]
+    fn p(&self, x: &SVector<T, N>) -> T {
+        self.l.dot(x)
+    }
+    #[inline]
+    fn l(&self, _x: &SVector<T, N>) -> SVector<T, N> {
+        self.l
+    }
+}
+
+/// A user-supplied p(x) and l(x) as two closures. The user is responsible for
+/// l = ∂p/∂x; a mismatch breaks eq. (13) (the tests of dobc-validation
+/// can check it numerically).
+#[derive(Debug, Clone, Copy)]
+pub struct FnGain<P, L> {
+    /// p(x).
+    pub p: P,
+    /// l(x).
+    pub l: L,
+}
+
+impl<T: Scalar, const N: usize, P, L> ObserverGain<T, N> for FnGain<P, L>
+where
+    P: Fn(&SVector<T, N>) -> T,
+    L: Fn(&SVector<T, N>) -> SVector<T, N>,
+{
+    #[inline]
+    fn p(&self, x: &SVector<T, N>) -> T {
+        (self.p)(x)
+    }
+    #[inline]
+    fn l(&self, x: &SVector<T, N>) -> SVector<T, N> {
+        (self.l)(x)
+    }
+}

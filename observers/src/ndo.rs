@@ -1,0 +1,72 @@
+//! The nonlinear disturbance observer, eqs. (9)–(12).
+
+use crate::ObserverGain;
+use dobc_core::nalgebra::{SVector, Vector1};
+use dobc_core::{AffineTerms, DisturbanceObserver, Estimate, EvalError, Scalar, to_f64, vec_to_f64};
+
+/// The NDO of Chen & Chen (2010), Section 3:
+///
+/// ```text
+/// ż = −l(x) g2(x) z − l(x) ( g2(x) p(x) + f(x) + g1(x) u )      (11)
+/// d̂ = z + p(x)                                                  (12)
+/// ```
+///
+/// with l(x) = ∂p/∂x (eq. 10). For a constant d the error d̃ = d − d̂ obeys
+/// d̃̇ = −λ(x) d̃, λ(x) = l(x) g2(x) (eq. 13). The observer uses the nominal
+/// f, g1, g2 and the commanded u. Its state is z; it starts at
+/// z(0) = d̂(0) − p(x(0)). λ(x) ≤ 0 at any evaluation is an error
+/// ([`EvalError::ObserverGainNotPositive`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ndo<G> {
+    gain: G,
+}
+
+impl<G> Ndo<G> {
+    /// An NDO with design function p(x) (and l = ∂p/∂x) given by `gain`.
+    pub fn new(gain: G) -> Self {
+        Self { gain }
+    }
+
+    /// The design function.
+    pub fn gain(&self) -> &G {
+        &self.gain
+    }
+}
+
+impl<T: Scalar, const N: usize, G: ObserverGain<T, N>> DisturbanceObserver<T, N> for Ndo<G> {
+    type State = Vector1<T>;
+
+    fn initial_state(&self, x0: &SVector<T, N>, d_hat0: T) -> Vector1<T> {
+        Vector1::new(d_hat0 - self.gain.p(x0))
+    }
+
+    #[inline]
+    fn estimate(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        terms: &AffineTerms<T, N>,
+        z: &Vector1<T>,
+    ) -> Result<Option<Estimate<T>>, EvalError> {
+        let lambda = self.gain.l(x).dot(&terms.g2);
+        if !(lambda > T::zero()) {
+            return Err(EvalError::ObserverGainNotPositive {
+                t: to_f64(t),
+                x: vec_to_f64(x),
+                lambda: to_f64(lambda),
+            });
+        }
+        Ok(Some(Estimate {
+            d_hat: z[0] + self.gain.p(x),
+            lambda,
+        }))
+    }
+
+    #[inline]
+    fn derivative(&self, _t: T, x: &SVector<T, N>, terms: &AffineTerms<T, N>, z: &Vector1<T>, u: T) -> Vector1<T> {
+        let l = self.gain.l(x);
+        let lambda = l.dot(&terms.g2);
+        let p = self.gain.p(x);
+        Vector1::new(-lambda * z[0] - l.dot(&(terms.g2 * p + terms.f + terms.g1 * u)))
+    }
+}

@@ -1,0 +1,68 @@
+//! Input uncertainties Δu(x, t) (eq. 20).
+
+use dobc_core::nalgebra::SVector;
+use dobc_core::{InputUncertainty, ParameterError, Scalar, lit, require_finite, to_f64};
+
+/// Δu = a cos(t) x1² + b sin(t) x2²: Example 1's input uncertainty with
+/// a = −0.3, b = −0.2 (SPEC §7). It satisfies Assumption 2 with
+/// ψ = [x1², x2²] and ρ* = [|a|, |b|].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuadraticInputUncertainty<T> {
+    a: T,
+    b: T,
+}
+
+impl<T: Scalar> QuadraticInputUncertainty<T> {
+    /// Δu = a cos(t) x1² + b sin(t) x2² (finite a, b).
+    pub fn new(a: T, b: T) -> Result<Self, ParameterError> {
+        require_finite("a", to_f64(a))?;
+        require_finite("b", to_f64(b))?;
+        Ok(Self { a, b })
+    }
+
+    /// The paper's a = −0.3, b = −0.2.
+    pub fn paper() -> Self {
+        Self {
+            a: lit(-0.3),
+            b: lit(-0.2),
+        }
+    }
+
+    /// The coefficients (a, b).
+    pub fn coefficients(&self) -> (T, T) {
+        (self.a, self.b)
+    }
+}
+
+impl<T: Scalar, const N: usize> InputUncertainty<T, N> for QuadraticInputUncertainty<T> {
+    #[inline]
+    fn value(&self, t: T, x: &SVector<T, N>) -> T {
+        let (s, c) = t.sin_cos();
+        self.a * c * x[0] * x[0] + self.b * s * x[1] * x[1]
+    }
+}
+
+/// A user-supplied input uncertainty Δu = F(t, x).
+#[derive(Debug, Clone, Copy)]
+pub struct FnInputUncertainty<F>(pub F);
+
+impl<T: Scalar, const N: usize, F: Fn(T, &SVector<T, N>) -> T> InputUncertainty<T, N> for FnInputUncertainty<F> {
+    #[inline]
+    fn value(&self, t: T, x: &SVector<T, N>) -> T {
+        (self.0)(t, x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use dobc_core::nalgebra::Vector2;
+
+    #[test]
+    fn value_matches_formula() {
+        let du = QuadraticInputUncertainty::<f64>::paper();
+        let x = Vector2::new(0.5, 2.0);
+        let v: f64 = InputUncertainty::<f64, 2>::value(&du, 1.0, &x);
+        assert!((v - (-0.3 * 1.0f64.cos() * 0.25 - 0.2 * 1.0f64.sin() * 4.0)).abs() < 1e-15);
+    }
+}

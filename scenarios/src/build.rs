@@ -1,0 +1,216 @@
+//! From spec data to typed components (generic over the scalar).
+
+use crate::ScenarioError;
+use crate::spec::*;
+use dobc_core::nalgebra::SVector;
+use dobc_core::{
+    ConstantReference, Disturbance, InputUncertainty, ModelError, Reference, ReferencePoint, Saturation, Scalar,
+    SinusoidalReference, Switching, lit,
+};
+use dobc_plants::{
+    ConstantDisturbance, GyroForcing, GyroModelError, PendulumModelError, QuadraticInputUncertainty,
+    SineOfStateProduct, Sinusoid,
+};
+
+/// The built-in plants and the spec-level pieces all have two states.
+pub const N: usize = 2;
+
+/// Reads a 2-vector from the spec, naming `key` when it has the wrong length
+/// or a non-finite entry.
+pub fn vector<T: Scalar>(key: &str, v: &[f64]) -> Result<SVector<T, N>, ScenarioError> {
+    if v.len() != N {
+        return Err(ScenarioError::invalid(
+            key,
+            format!("expected {N} values, got {}", v.len()),
+        ));
+    }
+    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+        return Err(ScenarioError::invalid(
+            format!("{key}[{}]", i + 1),
+            format!("{} is not finite", v[i]),
+        ));
+    }
+    Ok(SVector::<T, N>::from_fn(|i, _| lit(v[i])))
+}
+
+/// One built disturbance term.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Term<T> {
+    Constant(ConstantDisturbance<T>),
+    Sinusoid(Sinusoid<T>),
+    SineOfStateProduct(SineOfStateProduct<T>),
+    GyroForcing(GyroForcing<T>),
+}
+
+impl<T: Scalar> Term<T> {
+    #[inline]
+    fn value(&self, t: T, x: &SVector<T, N>) -> T {
+        match self {
+            Term::Constant(d) => d.value(t, x),
+            Term::Sinusoid(d) => d.value(t, x),
+            Term::SineOfStateProduct(d) => d.value(t, x),
+            Term::GyroForcing(d) => d.value(t, x),
+        }
+    }
+}
+
+/// d(t, x) as the sum of the spec's terms (evaluated from a list built once).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpecDisturbance<T> {
+    terms: Vec<Term<T>>,
+}
+
+impl<T: Scalar> SpecDisturbance<T> {
+    /// Builds the terms, naming `truth.disturbance[i].…` on a bad value.
+    pub fn new(spec: &[DisturbanceTerm]) -> Result<Self, ScenarioError> {
+        let terms = spec
+            .iter()
+            .enumerate()
+            .map(|(i, term)| {
+                let section = format!("truth.disturbance[{i}]");
+                let err = |e| ScenarioError::parameter(&section, e);
+                Ok(match *term {
+                    DisturbanceTerm::Constant { value } => {
+                        Term::Constant(ConstantDisturbance::new(lit(value)).map_err(err)?)
+                    }
+                    DisturbanceTerm::Sinusoid {
+                        amplitude,
+                        omega,
+                        phase,
+                    } => Term::Sinusoid(Sinusoid::new(lit(amplitude), lit(omega), lit(phase)).map_err(err)?),
+                    DisturbanceTerm::SineOfStateProduct { amplitude } => {
+                        Term::SineOfStateProduct(SineOfStateProduct::new(lit(amplitude)).map_err(err)?)
+                    }
+                    DisturbanceTerm::GyroForcing { amplitude, omega } => {
+                        Term::GyroForcing(GyroForcing::new(lit(amplitude), lit(omega)).map_err(err)?)
+                    }
+                })
+            })
+            .collect::<Result<Vec<_>, ScenarioError>>()?;
+        Ok(Self { terms })
+    }
+}
+
+impl<T: Scalar> Disturbance<T, N> for SpecDisturbance<T> {
+    #[inline]
+    fn value(&self, t: T, x: &SVector<T, N>) -> T {
+        self.terms.iter().fold(T::zero(), |acc, term| acc + term.value(t, x))
+    }
+}
+
+/// Δf of the spec.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SpecModelError<T> {
+    /// Δf ≡ 0.
+    None,
+    /// The pendulum's Δf.
+    Pendulum(PendulumModelError<T>),
+    /// The gyro's β sin x1.
+    Gyro(GyroModelError<T>),
+}
+
+impl<T: Scalar> SpecModelError<T> {
+    /// Builds Δf, naming `truth.model_error.…` on a bad value.
+    pub fn new(spec: &ModelErrorSpec) -> Result<Self, ScenarioError> {
+        let err = |e| ScenarioError::parameter("truth.model_error", e);
+        Ok(match *spec {
+            ModelErrorSpec::None => SpecModelError::None,
+            ModelErrorSpec::Pendulum { a, b } => {
+                SpecModelError::Pendulum(PendulumModelError::new(lit(a), lit(b)).map_err(err)?)
+            }
+            ModelErrorSpec::Gyro { beta } => SpecModelError::Gyro(GyroModelError::new(lit(beta)).map_err(err)?),
+        })
+    }
+}
+
+impl<T: Scalar> ModelError<T, N> for SpecModelError<T> {
+    #[inline]
+    fn value(&self, x: &SVector<T, N>) -> SVector<T, N> {
+        match self {
+            SpecModelError::None => SVector::zeros(),
+            SpecModelError::Pendulum(e) => e.value(x),
+            SpecModelError::Gyro(e) => e.value(x),
+        }
+    }
+}
+
+/// Δu of the spec.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SpecInputUncertainty<T> {
+    /// Δu ≡ 0.
+    None,
+    /// a cos(t) x1² + b sin(t) x2².
+    Quadratic(QuadraticInputUncertainty<T>),
+}
+
+impl<T: Scalar> SpecInputUncertainty<T> {
+    /// Builds Δu, naming `truth.input_uncertainty.…` on a bad value.
+    pub fn new(spec: &InputUncertaintySpec) -> Result<Self, ScenarioError> {
+        Ok(match *spec {
+            InputUncertaintySpec::None => SpecInputUncertainty::None,
+            InputUncertaintySpec::Quadratic { a, b } => SpecInputUncertainty::Quadratic(
+                QuadraticInputUncertainty::new(lit(a), lit(b))
+                    .map_err(|e| ScenarioError::parameter("truth.input_uncertainty", e))?,
+            ),
+        })
+    }
+}
+
+impl<T: Scalar> InputUncertainty<T, N> for SpecInputUncertainty<T> {
+    #[inline]
+    fn value(&self, t: T, x: &SVector<T, N>) -> T {
+        match self {
+            SpecInputUncertainty::None => T::zero(),
+            SpecInputUncertainty::Quadratic(u) => u.value(t, x),
+        }
+    }
+}
+
+/// The reference of the spec.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SpecReference<T: Scalar> {
+    /// Constant x_d.
+    Constant(ConstantReference<T, N>),
+    /// Sinusoidal x1d.
+    Sinusoid(SinusoidalReference<T>),
+}
+
+impl<T: Scalar> SpecReference<T> {
+    /// Builds the reference, naming `reference.…` on a bad value.
+    pub fn new(spec: &ReferenceSpec) -> Result<Self, ScenarioError> {
+        let err = |e| ScenarioError::parameter("reference", e);
+        Ok(match spec {
+            ReferenceSpec::Constant { state } => {
+                SpecReference::Constant(ConstantReference::new(vector("reference.state", state)?).map_err(err)?)
+            }
+            ReferenceSpec::Sinusoid {
+                amplitude,
+                omega,
+                phase,
+                offset,
+            } => SpecReference::Sinusoid(
+                SinusoidalReference::new(lit(*amplitude), lit(*omega), lit(*phase), lit(*offset)).map_err(err)?,
+            ),
+        })
+    }
+}
+
+impl<T: Scalar> Reference<T, N> for SpecReference<T> {
+    #[inline]
+    fn at(&self, t: T) -> ReferencePoint<T, N> {
+        match self {
+            SpecReference::Constant(r) => r.at(t),
+            SpecReference::Sinusoid(r) => r.at(t),
+        }
+    }
+}
+
+/// The switching law of the spec.
+pub fn switching<T: Scalar>(key: &str, spec: &SwitchingSpec) -> Result<Switching<T>, ScenarioError> {
+    Ok(match *spec {
+        SwitchingSpec::Sign => Switching::Sign,
+        SwitchingSpec::Saturation { phi } => {
+            Switching::Saturation(Saturation::new(lit(phi)).map_err(|e| ScenarioError::parameter(key, e))?)
+        }
+    })
+}

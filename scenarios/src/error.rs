@@ -1,0 +1,46 @@
+//! Errors of building and running a scenario.
+
+use crate::Summary;
+use dobc_core::{ParameterError, SimError};
+use thiserror::Error;
+
+/// Why a scenario could not be built or did not complete.
+#[derive(Debug, Error)]
+pub enum ScenarioError {
+    /// A value of the scenario is out of bounds; `key` is its dotted path
+    /// (e.g. `controller.eta`).
+    #[error("invalid scenario value `{key}`: {message}")]
+    Invalid {
+        /// Dotted path of the value.
+        key: String,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// The run started but ended in an error; the record up to the failure
+    /// has been written, and `summary` covers it.
+    #[error("{error}")]
+    Run {
+        /// What ended the run.
+        error: SimError,
+        /// The run up to the failure.
+        summary: Summary,
+    },
+}
+
+impl ScenarioError {
+    /// An invalid value at `key`.
+    pub fn invalid(key: impl Into<String>, message: impl Into<String>) -> Self {
+        Self::Invalid {
+            key: key.into(),
+            message: message.into(),
+        }
+    }
+
+    /// A constructor's [`ParameterError`], with the section it came from.
+    pub fn parameter(section: &str, e: ParameterError) -> Self {
+        Self::Invalid {
+            key: format!("{section}.{}", e.name),
+            message: format!("{} must be {}", e.value, e.bound),
+        }
+    }
+}

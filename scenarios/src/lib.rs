@@ -1,0 +1,20 @@
+//! # dobc-scenarios
+//!
+//! The canonical scenarios of SPEC §7 (the paper's two examples and the
+//! beyond-the-paper stress cases) as [`ScenarioSpec`] data, defined once and
+//! used by the CLI, the tests and the benches; and the runner that turns a
+//! spec into a typed, monomorphised [`dobc_core::ClosedLoop`]
+//! ([`with_closed_loop`]) and runs it ([`run`]) into a [`RowSink`] with the
+//! columns of SPEC §8.
+
+mod build;
+mod canonical;
+mod error;
+mod run;
+mod spec;
+
+pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference};
+pub use canonical::{CANONICAL_NAMES, all_canonical, canonical};
+pub use error::ScenarioError;
+pub use run::{LoopVisitor, RowSink, Summary, column_names, run, with_closed_loop};
+pub use spec::*;

@@ -1,0 +1,341 @@
+//! Turning a [`ScenarioSpec`] into a typed closed loop and running it.
+
+use crate::build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference, switching, vector};
+use crate::{ScenarioError, spec::*};
+use dobc_controllers::{SmcController, SmcGains};
+use dobc_core::nalgebra::SVector;
+use dobc_core::{
+    ClosedLoop, Controller, DisturbanceObserver, DormandPrince45, Integrator, LinearSurface, LoopOutput, LoopState,
+    Plant, Recorder, Reference, RunSettings, Scalar, TruePlant, Truth, ZeroInput, lit, simulate, to_f64,
+};
+use dobc_observers::{LinearGain, Ndo, NoObserver};
+use dobc_plants::{Gyro, GyroParameters, InvertedPendulum, PendulumParameters};
+
+/// The typed closed loop a scenario builds, handed to a visitor. Every
+/// combination of plant × observer × controller is its own monomorphised
+/// type; the visitor is called with whichever the spec names.
+pub trait LoopVisitor<T: Scalar> {
+    /// What the visit returns.
+    type Output;
+
+    /// Receives the closed loop, its initial state and the run settings.
+    fn visit<P, O, C, R>(
+        self,
+        closed_loop: ClosedLoop<N, P, O, C, R>,
+        initial: LoopState<T, N, O::State, C::State>,
+        settings: RunSettings<T>,
+    ) -> Self::Output
+    where
+        P: TruePlant<T, N>,
+        O: DisturbanceObserver<T, N>,
+        C: Controller<T, N>,
+        R: Reference<T, N>;
+}
+
+/// Builds the scenario's closed loop in scalar type `T` and hands it to
+/// `visitor`. Every value is checked first; a bad one is an error naming its
+/// key.
+pub fn with_closed_loop<T: Scalar, V: LoopVisitor<T>>(
+    spec: &ScenarioSpec,
+    visitor: V,
+) -> Result<V::Output, ScenarioError> {
+    let settings = settings::<T>(spec)?;
+    let x0 = vector::<T>("x0", &spec.x0)?;
+    if !spec.d_hat0.is_finite() {
+        return Err(ScenarioError::invalid(
+            "d_hat0",
+            format!("{} is not finite", spec.d_hat0),
+        ));
+    }
+    let parts = Parts {
+        spec,
+        x0,
+        settings,
+        visitor,
+    };
+    match spec.plant {
+        PlantSpec::Pendulum {
+            gravity,
+            cart_mass,
+            pole_mass,
+            half_length,
+        } => {
+            let p = PendulumParameters {
+                gravity: lit(gravity),
+                cart_mass: lit(cart_mass),
+                pole_mass: lit(pole_mass),
+                half_length: lit(half_length),
+            };
+            parts.with_plant(InvertedPendulum::new(p).map_err(|e| ScenarioError::parameter("plant", e))?)
+        }
+        PlantSpec::Gyro { alpha_sq, c1, c2 } => {
+            let p = GyroParameters {
+                alpha_sq: lit(alpha_sq),
+                c1: lit(c1),
+                c2: lit(c2),
+            };
+            parts.with_plant(Gyro::new(p).map_err(|e| ScenarioError::parameter("plant", e))?)
+        }
+    }
+}
+
+fn settings<T: Scalar>(spec: &ScenarioSpec) -> Result<RunSettings<T>, ScenarioError> {
+    let integrator = match spec.integrator {
+        IntegratorSpec::Rk4 { dt } => Integrator::Rk4 { h: lit(dt) },
+        IntegratorSpec::DormandPrince45 {
+            atol,
+            rtol,
+            h_initial,
+            h_min,
+            h_max,
+        } => Integrator::DormandPrince45(
+            DormandPrince45::new(lit(atol), lit(rtol), lit(h_initial), lit(h_min), lit(h_max))
+                .map_err(|e| ScenarioError::parameter("integrator", e))?,
+        ),
+    };
+    let s = RunSettings {
+        t0: T::zero(),
+        t_end: lit(spec.t_end),
+        integrator,
+        record_every: 1,
+    };
+    s.validate().map_err(|e| match e.name.as_str() {
+        "t_end" => ScenarioError::invalid("t_end", format!("{} must be {}", e.value, e.bound)),
+        _ => ScenarioError::parameter("integrator", e),
+    })?;
+    Ok(s)
+}
+
+/// The pieces carried down the dispatch.
+struct Parts<'a, T: Scalar, V> {
+    spec: &'a ScenarioSpec,
+    x0: SVector<T, N>,
+    settings: RunSettings<T>,
+    visitor: V,
+}
+
+impl<T: Scalar, V: LoopVisitor<T>> Parts<'_, T, V> {
+    fn with_plant<P: Plant<T, N>>(self, plant: P) -> Result<V::Output, ScenarioError> {
+        let truth = &self.spec.truth;
+        let truth = Truth::new(plant, SpecDisturbance::<T>::new(&truth.disturbance)?)
+            .with_model_error(SpecModelError::<T>::new(&truth.model_error)?)
+            .with_input_uncertainty(SpecInputUncertainty::<T>::new(&truth.input_uncertainty)?);
+        match &self.spec.observer {
+            ObserverSpec::None => self.with_observer(truth, NoObserver),
+            ObserverSpec::Ndo { l } => {
+                let gain = LinearGain::new(vector::<T>("observer.l", l)?)
+                    .map_err(|e| ScenarioError::parameter("observer", e))?;
+                self.with_observer(truth, Ndo::new(gain))
+            }
+        }
+    }
+
+    fn with_observer<P: TruePlant<T, N>, O: DisturbanceObserver<T, N>>(
+        self,
+        truth: P,
+        observer: O,
+    ) -> Result<V::Output, ScenarioError> {
+        let reference = SpecReference::<T>::new(&self.spec.reference)?;
+        match &self.spec.controller {
+            ControllerSpec::OpenLoop => Ok(self.finish(ClosedLoop::new(truth, observer, ZeroInput, reference))),
+            ControllerSpec::Smc {
+                c,
+                eta,
+                kappa,
+                switching: sw,
+                min_gain,
+            } => {
+                let controller = smc::<T>(c, *eta, *kappa, sw, *min_gain)?;
+                Ok(self.finish(ClosedLoop::new(truth, observer, controller, reference)))
+            }
+        }
+    }
+
+    fn finish<P, O, C, R>(self, lp: ClosedLoop<N, P, O, C, R>) -> V::Output
+    where
+        P: TruePlant<T, N>,
+        O: DisturbanceObserver<T, N>,
+        C: Controller<T, N>,
+        R: Reference<T, N>,
+    {
+        let initial = lp.initial_state(self.x0, lit(self.spec.d_hat0));
+        self.visitor.visit(lp, initial, self.settings)
+    }
+}
+
+/// The eq. (14) controller of the spec, with gains inside Theorem 1.
+fn smc<T: Scalar>(
+    c: &[f64],
+    eta: f64,
+    kappa: f64,
+    sw: &SwitchingSpec,
+    min_gain: f64,
+) -> Result<SmcController<LinearSurface<T, N>, dobc_core::Switching<T>, T>, ScenarioError> {
+    let err = |e| ScenarioError::parameter("controller", e);
+    let surface = LinearSurface::new(vector::<T>("controller.c", c)?).map_err(err)?;
+    let gains = SmcGains::new(lit(eta))
+        .and_then(|g| g.with_kappa(lit(kappa)))
+        .and_then(|g| g.with_min_gain(lit(min_gain)))
+        .map_err(err)?;
+    Ok(SmcController::new(
+        surface,
+        switching::<T>("controller.switching", sw)?,
+        gains,
+    ))
+}
+
+/// Receives the rows of a run in the column order of SPEC §8.
+pub trait RowSink {
+    /// Called once, before any row, with the column names.
+    fn columns(&mut self, names: &[String]) -> std::io::Result<()>;
+    /// One row; `None` is an empty field (no observer, no controller).
+    fn row(&mut self, values: &[Option<f64>]) -> std::io::Result<()>;
+}
+
+/// A sink that keeps nothing.
+impl RowSink for () {
+    fn columns(&mut self, _names: &[String]) -> std::io::Result<()> {
+        Ok(())
+    }
+    fn row(&mut self, _values: &[Option<f64>]) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+/// The column names of SPEC §8 for an n-state plant, then `extra`.
+pub fn column_names(n: usize, extra: &[String]) -> Vec<String> {
+    let mut names = vec!["t".to_string()];
+    names.extend((1..=n).map(|i| format!("x{i}")));
+    names.extend((1..=n).map(|i| format!("x{i}_ref")));
+    names.extend(["u", "d", "d_hat", "sigma"].map(String::from));
+    names.extend(extra.iter().cloned());
+    names
+}
+
+/// A short account of a run (complete, or up to its failure).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Summary {
+    /// Scenario name.
+    pub name: String,
+    /// Steps evaluated (rows observed).
+    pub steps: usize,
+    /// Time of the last evaluated state.
+    pub t_final: f64,
+    /// The last evaluated state.
+    pub x_final: Vec<f64>,
+    /// ‖x − x_d‖ at the last evaluated state.
+    pub final_error: f64,
+    /// max |u| over every evaluated step.
+    pub max_abs_u: f64,
+}
+
+/// Streams rows to a [`RowSink`] and keeps the [`Summary`] figures.
+struct RowRecorder<'a, C, K> {
+    controller: &'a C,
+    sink: &'a mut K,
+    values: Vec<Option<f64>>,
+    summary: Summary,
+}
+
+impl<T: Scalar, OS, C: Controller<T, N>, K: RowSink> Recorder<T, LoopState<T, N, OS, C::State>, LoopOutput<T, N>>
+    for RowRecorder<'_, C, K>
+{
+    fn record(&mut self, t: T, s: &LoopState<T, N, OS, C::State>, o: &LoopOutput<T, N>) -> std::io::Result<()> {
+        let v = &mut self.values;
+        v.clear();
+        v.push(Some(to_f64(t)));
+        v.extend(s.x.iter().map(|x| Some(to_f64(*x))));
+        v.extend(o.x_ref.iter().map(|x| Some(to_f64(*x))));
+        v.extend([
+            Some(to_f64(o.u)),
+            Some(to_f64(o.d)),
+            o.d_hat.map(to_f64),
+            o.sigma.map(to_f64),
+        ]);
+        self.controller
+            .diagnostics(&s.controller, &mut |x| v.push(Some(to_f64(x))));
+        self.sink.row(v)
+    }
+
+    fn observe(&mut self, t: T, s: &LoopState<T, N, OS, C::State>, o: &LoopOutput<T, N>) {
+        let sm = &mut self.summary;
+        sm.steps += 1;
+        sm.t_final = to_f64(t);
+        sm.x_final = s.x.iter().map(|x| to_f64(*x)).collect();
+        sm.final_error = to_f64((s.x - o.x_ref).norm());
+        sm.max_abs_u = sm.max_abs_u.max(to_f64(o.u).abs());
+    }
+}
+
+struct RunVisitor<'a, K> {
+    name: &'a str,
+    record_every: usize,
+    sink: &'a mut K,
+}
+
+impl<T: Scalar, K: RowSink> LoopVisitor<T> for RunVisitor<'_, K> {
+    type Output = Result<Summary, ScenarioError>;
+
+    fn visit<P, O, C, R>(
+        self,
+        lp: ClosedLoop<N, P, O, C, R>,
+        initial: LoopState<T, N, O::State, C::State>,
+        mut settings: RunSettings<T>,
+    ) -> Self::Output
+    where
+        P: TruePlant<T, N>,
+        O: DisturbanceObserver<T, N>,
+        C: Controller<T, N>,
+        R: Reference<T, N>,
+    {
+        settings.record_every = self.record_every;
+        let summary = Summary {
+            name: self.name.to_string(),
+            steps: 0,
+            t_final: 0.0,
+            x_final: Vec::new(),
+            final_error: f64::NAN,
+            max_abs_u: 0.0,
+        };
+        let names = column_names(N, &lp.controller.diagnostic_names());
+        if let Err(e) = self.sink.columns(&names) {
+            return Err(ScenarioError::Run {
+                error: e.into(),
+                summary,
+            });
+        }
+        let mut rec = RowRecorder {
+            controller: &lp.controller,
+            sink: self.sink,
+            values: Vec::with_capacity(names.len()),
+            summary,
+        };
+        match simulate(&lp, initial, &settings, &mut rec) {
+            Ok(_) => Ok(rec.summary),
+            Err(error) => Err(ScenarioError::Run {
+                error,
+                summary: rec.summary,
+            }),
+        }
+    }
+}
+
+/// Runs `spec` in scalar type `T`, streaming every `record_every`-th row
+/// (and the last) to `sink`.
+pub fn run<T: Scalar, K: RowSink>(
+    spec: &ScenarioSpec,
+    record_every: usize,
+    sink: &mut K,
+) -> Result<Summary, ScenarioError> {
+    if record_every == 0 {
+        return Err(ScenarioError::invalid("record_every", "0 must be >= 1"));
+    }
+    with_closed_loop::<T, _>(
+        spec,
+        RunVisitor {
+            name: &spec.name,
+            record_every,
+            sink,
+        },
+    )?
+}

@@ -1,0 +1,244 @@
+//! A scenario as plain data: plant, truth, observer, controller, reference,
+//! initial state, integrator and horizon.
+//!
+//! Every built-in scenario (SPEC §7) is one of these values; the runner
+//! ([`crate::run`]) turns it into a typed, monomorphised closed loop.
+
+use serde::{Deserialize, Serialize};
+
+/// A complete scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioSpec {
+    /// Name (the record is written to `NAME.csv`).
+    pub name: String,
+    /// One line on what it shows.
+    #[serde(default)]
+    pub description: String,
+    /// The nominal plant.
+    pub plant: PlantSpec,
+    /// What the truth adds to the nominal plant.
+    #[serde(default)]
+    pub truth: TruthSpec,
+    /// The disturbance observer.
+    pub observer: ObserverSpec,
+    /// The controller.
+    pub controller: ControllerSpec,
+    /// The reference trajectory.
+    pub reference: ReferenceSpec,
+    /// Initial plant state x(0).
+    pub x0: Vec<f64>,
+    /// Initial disturbance estimate d̂(0) (ignored without an observer).
+    #[serde(default)]
+    pub d_hat0: f64,
+    /// Horizon (s).
+    pub t_end: f64,
+    /// The integrator.
+    pub integrator: IntegratorSpec,
+}
+
+/// A built-in plant and its parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum PlantSpec {
+    /// The inverted pendulum of eq. (39).
+    Pendulum {
+        /// g (m/s²).
+        gravity: f64,
+        /// Cart mass (kg).
+        cart_mass: f64,
+        /// Pole mass (kg).
+        pole_mass: f64,
+        /// Half pole length (m).
+        half_length: f64,
+    },
+    /// The gyro of eq. (41), nominal part (β and the forcing go in the truth).
+    Gyro {
+        /// α².
+        alpha_sq: f64,
+        /// Linear damping c1.
+        c1: f64,
+        /// Cubic damping c2.
+        c2: f64,
+    },
+}
+
+/// One additive term of the disturbance d(t, x).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum DisturbanceTerm {
+    /// d = value.
+    Constant {
+        /// The constant.
+        value: f64,
+    },
+    /// d = amplitude · sin(omega · t + phase).
+    Sinusoid {
+        /// Amplitude.
+        amplitude: f64,
+        /// Angular frequency (rad/s).
+        omega: f64,
+        /// Phase (rad).
+        #[serde(default)]
+        phase: f64,
+    },
+    /// d = amplitude · sin(x1 · x2).
+    SineOfStateProduct {
+        /// Amplitude.
+        amplitude: f64,
+    },
+    /// d = amplitude · sin(omega · t) · sin(x1) (the gyro's forcing).
+    GyroForcing {
+        /// Amplitude (the paper's f).
+        amplitude: f64,
+        /// Angular frequency ω.
+        omega: f64,
+    },
+}
+
+/// A modelling error Δf.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum ModelErrorSpec {
+    /// Δf ≡ 0.
+    #[default]
+    None,
+    /// Δf = [0, a sin(x1) x2 + b cos(x1) x2].
+    Pendulum {
+        /// a.
+        a: f64,
+        /// b.
+        b: f64,
+    },
+    /// Δf = [0, β sin x1].
+    Gyro {
+        /// β.
+        beta: f64,
+    },
+}
+
+/// An input uncertainty Δu.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum InputUncertaintySpec {
+    /// Δu ≡ 0.
+    #[default]
+    None,
+    /// Δu = a cos(t) x1² + b sin(t) x2².
+    Quadratic {
+        /// a.
+        a: f64,
+        /// b.
+        b: f64,
+    },
+}
+
+/// The truth's additions to the nominal model (eq. 20).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TruthSpec {
+    /// d(t, x) as a sum of terms (empty: d ≡ 0).
+    #[serde(default)]
+    pub disturbance: Vec<DisturbanceTerm>,
+    /// Δf.
+    #[serde(default)]
+    pub model_error: ModelErrorSpec,
+    /// Δu.
+    #[serde(default)]
+    pub input_uncertainty: InputUncertaintySpec,
+}
+
+/// The disturbance observer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum ObserverSpec {
+    /// No observer (d̂ ≡ 0).
+    None,
+    /// The NDO of eqs. (9)–(12) with linear p(x) = lᵀx.
+    Ndo {
+        /// l (so λ = l·g2).
+        l: Vec<f64>,
+    },
+}
+
+/// The switching law s(σ).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum SwitchingSpec {
+    /// sign(σ).
+    Sign,
+    /// sat(σ/φ) (eq. 40).
+    Saturation {
+        /// Boundary-layer width φ.
+        phi: f64,
+    },
+}
+
+/// The controller.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum ControllerSpec {
+    /// u ≡ 0.
+    OpenLoop,
+    /// Eq. (14).
+    Smc {
+        /// Sliding-surface coefficients c (eq. 2).
+        c: Vec<f64>,
+        /// η > 0.
+        eta: f64,
+        /// κ ≥ 1/4.
+        kappa: f64,
+        /// s(σ).
+        switching: SwitchingSpec,
+        /// Threshold on |cᵀg1| below which control authority is lost.
+        min_gain: f64,
+    },
+}
+
+/// The reference x_d(t).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum ReferenceSpec {
+    /// x_d constant.
+    Constant {
+        /// x_d.
+        state: Vec<f64>,
+    },
+    /// x1d = offset + amplitude · sin(omega · t + phase), companion-form derivatives.
+    Sinusoid {
+        /// Amplitude.
+        amplitude: f64,
+        /// Angular frequency (rad/s).
+        omega: f64,
+        /// Phase (rad).
+        #[serde(default)]
+        phase: f64,
+        /// Offset.
+        #[serde(default)]
+        offset: f64,
+    },
+}
+
+/// The integrator.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum IntegratorSpec {
+    /// Fixed-step RK4.
+    Rk4 {
+        /// Step (s).
+        dt: f64,
+    },
+    /// Adaptive Dormand–Prince 5(4).
+    DormandPrince45 {
+        /// Absolute tolerance.
+        atol: f64,
+        /// Relative tolerance.
+        rtol: f64,
+        /// First step.
+        h_initial: f64,
+        /// Smallest step.
+        h_min: f64,
+        /// Largest step.
+        h_max: f64,
+    },
+}
