@@ -34,10 +34,10 @@ struct RunArgs {
     #[arg(long, default_value = "out")]
     out: PathBuf,
     /// Override the horizon (s).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     t_end: Option<f64>,
     /// Override the RK4 step (s).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     dt: Option<f64>,
     /// Override the initial state, e.g. `--x0 2,1`.
     #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
@@ -116,11 +116,15 @@ fn run(args: &RunArgs) -> Result<(), String> {
             println!("record: {}", path.display());
             Ok(())
         }
-        Err(ScenarioError::Run { error, summary }) => {
-            print_summary(&summary);
+        Err(ScenarioError::Run(failure)) => {
+            print_summary(&failure.summary);
             println!("record (up to the failure): {}", path.display());
-            Err(error.to_string())
+            Err(failure.error.to_string())
         }
-        Err(e) => Err(e.to_string()),
+        Err(e) => {
+            // Nothing ran: leave no empty record behind.
+            let _ = std::fs::remove_file(&path);
+            Err(e.to_string())
+        }
     }
 }

@@ -73,7 +73,7 @@ impl<S, W, T: Scalar> SmcController<S, W, T> {
         let c = self.surface.coefficients();
         let sigma = self.surface.sigma(&(input.x - input.reference.state));
         let c_g1 = c.dot(&input.terms.g1);
-        if !(c_g1.abs() >= self.gains.min_gain()) {
+        if !c_g1.is_finite() || c_g1.abs() < self.gains.min_gain() {
             return Err(EvalError::LostControlAuthority {
                 t: to_f64(input.t),
                 x: vec_to_f64(input.x),

@@ -1,4 +1,5 @@
 //! Integrator accuracy on ODEs with known solutions.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
 
 use dobc_core::nalgebra::{Vector1, Vector2};
 use dobc_core::{DormandPrince45, EvalError, Integrator, Rate, RunSettings, System, simulate};

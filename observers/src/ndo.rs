@@ -49,7 +49,7 @@ impl<T: Scalar, const N: usize, G: ObserverGain<T, N>> DisturbanceObserver<T, N>
         z: &Vector1<T>,
     ) -> Result<Option<Estimate<T>>, EvalError> {
         let lambda = self.gain.l(x).dot(&terms.g2);
-        if !(lambda > T::zero()) {
+        if !lambda.is_finite() || lambda <= T::zero() {
             return Err(EvalError::ObserverGainNotPositive {
                 t: to_f64(t),
                 x: vec_to_f64(x),

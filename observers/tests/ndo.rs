@@ -1,4 +1,5 @@
 //! The NDO's error dynamics against the analytic solution of eq. (13).
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
 
 use dobc_core::nalgebra::{SVector, Vector2};
 use dobc_core::{

@@ -17,17 +17,26 @@ pub enum ScenarioError {
         message: String,
     },
     /// The run started but ended in an error; the record up to the failure
-    /// has been written, and `summary` covers it.
-    #[error("{error}")]
-    Run {
-        /// What ended the run.
-        error: SimError,
-        /// The run up to the failure.
-        summary: Summary,
-    },
+    /// has been written, and the summary covers it.
+    #[error("{}", .0.error)]
+    Run(Box<RunFailure>),
+}
+
+/// A run that ended in an error, and what it did up to then.
+#[derive(Debug)]
+pub struct RunFailure {
+    /// What ended the run.
+    pub error: SimError,
+    /// The run up to the failure.
+    pub summary: Summary,
 }
 
 impl ScenarioError {
+    /// A run that ended with `error` after `summary`.
+    pub fn run(error: SimError, summary: Summary) -> Self {
+        Self::Run(Box::new(RunFailure { error, summary }))
+    }
+
     /// An invalid value at `key`.
     pub fn invalid(key: impl Into<String>, message: impl Into<String>) -> Self {
         Self::Invalid {

@@ -15,6 +15,6 @@ mod spec;
 
 pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference};
 pub use canonical::{CANONICAL_NAMES, all_canonical, canonical};
-pub use error::ScenarioError;
+pub use error::{RunFailure, ScenarioError};
 pub use run::{LoopVisitor, RowSink, Summary, column_names, run, with_closed_loop};
 pub use spec::*;

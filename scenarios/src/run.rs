@@ -299,10 +299,7 @@ impl<T: Scalar, K: RowSink> LoopVisitor<T> for RunVisitor<'_, K> {
         };
         let names = column_names(N, &lp.controller.diagnostic_names());
         if let Err(e) = self.sink.columns(&names) {
-            return Err(ScenarioError::Run {
-                error: e.into(),
-                summary,
-            });
+            return Err(ScenarioError::run(e.into(), summary));
         }
         let mut rec = RowRecorder {
             controller: &lp.controller,
@@ -312,10 +309,7 @@ impl<T: Scalar, K: RowSink> LoopVisitor<T> for RunVisitor<'_, K> {
         };
         match simulate(&lp, initial, &settings, &mut rec) {
             Ok(_) => Ok(rec.summary),
-            Err(error) => Err(ScenarioError::Run {
-                error,
-                summary: rec.summary,
-            }),
+            Err(error) => Err(ScenarioError::run(error, rec.summary)),
         }
     }
 }

@@ -1,0 +1,100 @@
+//! The `dobc` binary: records, summaries and exit codes.
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
+
+use std::process::Command;
+
+fn dobc() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_dobc"))
+}
+
+fn temp_dir(tag: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("dobc-cli-test-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+#[test]
+fn list_names_every_scenario() {
+    let out = dobc().arg("list").output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    for name in dobc_scenarios_names() {
+        assert!(text.contains(name), "{name} missing from:\n{text}");
+    }
+}
+
+fn dobc_scenarios_names() -> [&'static str; 7] {
+    [
+        "pendulum-sign",
+        "pendulum-sign-no-ndo",
+        "pendulum-sat",
+        "pendulum-constant-disturbance",
+        "pendulum-constant-disturbance-no-ndo",
+        "pendulum-tracking",
+        "gyro-open-loop",
+    ]
+}
+
+#[test]
+fn run_writes_a_record_that_round_trips() {
+    let dir = temp_dir("run");
+    let out = dobc()
+        .args(["run", "pendulum-sat", "--t-end", "1", "--record-every", "7", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert!(stdout.contains("max |u|"), "{stdout}");
+    let mut reader = csv::Reader::from_path(dir.join("pendulum-sat.csv")).unwrap();
+    let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+    assert_eq!(
+        header,
+        ["t", "x1", "x2", "x1_ref", "x2_ref", "u", "d", "d_hat", "sigma"]
+    );
+    let rows: Vec<Vec<f64>> = reader
+        .records()
+        .map(|r| r.unwrap().iter().map(|v| v.parse::<f64>().unwrap()).collect())
+        .collect();
+    // Steps 0, 7, …, 994 and the final t = 1.
+    assert_eq!(rows.len(), 1000 / 7 + 1 + 1);
+    assert_eq!(rows[1][0], 7e-3);
+    assert_eq!(rows.last().unwrap()[0], 1.0);
+    assert_eq!(rows[0][7], -1.0);
+}
+
+#[test]
+fn losing_control_authority_fails_after_writing_the_record() {
+    let dir = temp_dir("fail");
+    let out = dobc()
+        .args(["run", "pendulum-sat", "--x0", "2,1", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(stderr.contains("lost control authority"), "{stderr}");
+    assert!(stderr.contains("t = ") && stderr.contains("x = ["), "{stderr}");
+    let text = std::fs::read_to_string(dir.join("pendulum-sat.csv")).unwrap();
+    let lines = text.lines().count();
+    assert!(lines > 1000 && lines < 30000, "{lines} lines");
+}
+
+#[test]
+fn unknown_scenario_and_bad_override_are_clear_errors() {
+    let out = dobc().args(["run", "nope"]).output().unwrap();
+    assert!(!out.status.success());
+    assert!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .contains("unknown scenario `nope`")
+    );
+    let dir = temp_dir("bad");
+    let out = dobc()
+        .args(["run", "pendulum-sat", "--dt", "-1", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8(out.stderr).unwrap().contains("integrator.dt"));
+}
