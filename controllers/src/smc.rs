@@ -1,9 +1,7 @@
 //! Theorem 1's controller, eq. (14).
 
 use crate::SmcGains;
-use dobc_core::{
-    ControlAction, Controller, ControllerInput, EvalError, Scalar, SlidingSurface, SwitchingLaw, to_f64, vec_to_f64,
-};
+use dobc_core::{ControlAction, Controller, ControllerInput, EvalError, Scalar, SlidingSurface, SwitchingLaw};
 
 /// The disturbance-observer-based sliding-mode controller of eq. (14):
 ///
@@ -65,6 +63,7 @@ pub struct SmcTerms<T> {
 
 impl<S, W, T: Scalar> SmcController<S, W, T> {
     /// Evaluates σ, s(σ), cᵀg1 and the bracket of eq. (14).
+    #[inline]
     pub fn terms<const N: usize>(&self, input: &ControllerInput<'_, T, N>) -> Result<SmcTerms<T>, EvalError>
     where
         S: SlidingSurface<T, N>,
@@ -74,12 +73,12 @@ impl<S, W, T: Scalar> SmcController<S, W, T> {
         let sigma = self.surface.sigma(&(input.x - input.reference.state));
         let c_g1 = c.dot(&input.terms.g1);
         if !c_g1.is_finite() || c_g1.abs() < self.gains.min_gain() {
-            return Err(EvalError::LostControlAuthority {
-                t: to_f64(input.t),
-                x: vec_to_f64(input.x),
-                gain: to_f64(c_g1.abs()),
-                threshold: to_f64(self.gains.min_gain()),
-            });
+            return Err(EvalError::lost_control_authority(
+                input.t,
+                input.x,
+                c_g1.abs(),
+                self.gains.min_gain(),
+            ));
         }
         let switch = self.switching.switch(sigma);
         let mut bracket = c.dot(&input.terms.f) - c.dot(&input.reference.rate) + self.gains.eta() * switch;

@@ -2,7 +2,7 @@
 
 use crate::{
     AffineTerms, Controller, ControllerInput, DisturbanceObserver, EvalError, OdeState, Plant, Rate, Reference, Scalar,
-    System, TruePlant, vec_to_f64,
+    System, TruePlant,
 };
 use nalgebra::SVector;
 
@@ -123,14 +123,6 @@ impl<const N: usize, P, O, C, R> ClosedLoop<N, P, O, C, R> {
     }
 }
 
-fn non_finite<T: Scalar, const N: usize>(what: &'static str, t: T, x: &SVector<T, N>) -> EvalError {
-    EvalError::NonFiniteModel {
-        what,
-        t: crate::to_f64(t),
-        x: vec_to_f64(x),
-    }
-}
-
 impl<T, const N: usize, P, O, C, R> System<T> for ClosedLoop<N, P, O, C, R>
 where
     T: Scalar,
@@ -146,27 +138,35 @@ where
     fn rate(&self, t: T, s: &Self::State) -> Result<Rate<Self::State, Self::Output>, EvalError> {
         let x = &s.x;
         let terms: AffineTerms<T, N> = self.plant.nominal().terms(x);
-        if !terms.is_finite() {
-            return Err(non_finite("f, g1, g2", t, x));
-        }
-        let estimate = self.observer.estimate(t, x, &terms, &s.observer)?;
+        // Non-finite model terms surface in u or ẋ; they are diagnosed only
+        // on that (cold) path, so the per-stage cost is three comparisons.
+        let named = |e: EvalError| {
+            if terms.is_finite() {
+                e
+            } else {
+                EvalError::non_finite_model("f, g1, g2", t, x)
+            }
+        };
+        let estimate = self.observer.estimate(t, x, &terms, &s.observer).map_err(named)?;
         let reference = self.reference.at(t);
-        let action = self.controller.control(
-            &ControllerInput {
-                t,
-                x,
-                reference: &reference,
-                terms: &terms,
-                estimate,
-            },
-            &s.controller,
-        )?;
-        if !action.u.is_finite() {
-            return Err(non_finite("u", t, x));
-        }
+        let input = ControllerInput {
+            t,
+            x,
+            reference: &reference,
+            terms: &terms,
+            estimate,
+        };
+        let action = self.controller.control(&input, &s.controller).map_err(named)?;
         let truth = self.plant.rate(t, x, &terms, action.u);
-        if !truth.x_dot.iter().all(|v| v.is_finite()) {
-            return Err(non_finite("true x_dot", t, x));
+        if !(action.u.is_finite() && truth.x_dot.iter().all(|v| v.is_finite())) {
+            let what = if !terms.is_finite() {
+                "f, g1, g2"
+            } else if !action.u.is_finite() {
+                "u"
+            } else {
+                "true x_dot"
+            };
+            return Err(EvalError::non_finite_model(what, t, x));
         }
         let observer = self.observer.derivative(t, x, &terms, &s.observer, action.u);
         Ok(Rate {

@@ -119,3 +119,52 @@ pub enum SimError {
     #[error("recorder failed: {0}")]
     Record(#[from] std::io::Error),
 }
+
+impl EvalError {
+    /// [`EvalError::LostControlAuthority`] at `(t, x)` (kept off the hot path).
+    #[cold]
+    #[inline(never)]
+    pub fn lost_control_authority<T: crate::Scalar, const N: usize>(
+        t: T,
+        x: &nalgebra::SVector<T, N>,
+        gain: T,
+        threshold: T,
+    ) -> Self {
+        Self::LostControlAuthority {
+            t: crate::to_f64(t),
+            x: crate::vec_to_f64(x),
+            gain: crate::to_f64(gain),
+            threshold: crate::to_f64(threshold),
+        }
+    }
+
+    /// [`EvalError::ObserverGainNotPositive`] at `(t, x)` (kept off the hot path).
+    #[cold]
+    #[inline(never)]
+    pub fn observer_gain_not_positive<T: crate::Scalar, const N: usize>(
+        t: T,
+        x: &nalgebra::SVector<T, N>,
+        lambda: T,
+    ) -> Self {
+        Self::ObserverGainNotPositive {
+            t: crate::to_f64(t),
+            x: crate::vec_to_f64(x),
+            lambda: crate::to_f64(lambda),
+        }
+    }
+
+    /// [`EvalError::NonFiniteModel`] for term `what` at `(t, x)` (kept off the hot path).
+    #[cold]
+    #[inline(never)]
+    pub fn non_finite_model<T: crate::Scalar, const N: usize>(
+        what: &'static str,
+        t: T,
+        x: &nalgebra::SVector<T, N>,
+    ) -> Self {
+        Self::NonFiniteModel {
+            what,
+            t: crate::to_f64(t),
+            x: crate::vec_to_f64(x),
+        }
+    }
+}
