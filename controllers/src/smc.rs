@@ -63,7 +63,7 @@ pub struct SmcTerms<T> {
 
 impl<S, W, T: Scalar> SmcController<S, W, T> {
     /// Evaluates σ, s(σ), cᵀg1 and the bracket of eq. (14).
-    #[inline]
+    #[inline(always)]
     pub fn terms<const N: usize>(&self, input: &ControllerInput<'_, T, N>) -> Result<SmcTerms<T>, EvalError>
     where
         S: SlidingSurface<T, N>,
@@ -102,7 +102,7 @@ impl<T: Scalar, const N: usize, S: SlidingSurface<T, N>, W: SwitchingLaw<T>> Con
 
     fn initial_state(&self) {}
 
-    #[inline]
+    #[inline(always)]
     fn control(&self, input: &ControllerInput<'_, T, N>, _state: &()) -> Result<ControlAction<T, ()>, EvalError> {
         let k = self.terms(input)?;
         Ok(ControlAction {

@@ -134,7 +134,9 @@ where
     type State = LoopState<T, N, O::State, C::State>;
     type Output = LoopOutput<T, N>;
 
-    #[inline]
+    // The per-stage kernel: inlined into the integrator's stages, which
+    // measurably cuts the composed loop's cost (see the closed_loop bench).
+    #[inline(always)]
     fn rate(&self, t: T, s: &Self::State) -> Result<Rate<Self::State, Self::Output>, EvalError> {
         let x = &s.x;
         let terms: AffineTerms<T, N> = self.plant.nominal().terms(x);
