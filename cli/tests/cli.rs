@@ -18,21 +18,9 @@ fn list_names_every_scenario() {
     let out = dobc().arg("list").output().unwrap();
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    for name in dobc_scenarios_names() {
+    for name in dobc_scenarios::CANONICAL_NAMES {
         assert!(text.contains(name), "{name} missing from:\n{text}");
     }
-}
-
-fn dobc_scenarios_names() -> [&'static str; 7] {
-    [
-        "pendulum-sign",
-        "pendulum-sign-no-ndo",
-        "pendulum-sat",
-        "pendulum-constant-disturbance",
-        "pendulum-constant-disturbance-no-ndo",
-        "pendulum-tracking",
-        "gyro-open-loop",
-    ]
 }
 
 #[test]
