@@ -16,6 +16,9 @@
 //! derivative; [`ClosedLoop`] wires plant, observer, controller and reference
 //! into one [`System`], so the whole loop is one ODE integrated by [`Rk4`]
 //! or [`DormandPrince45`] with the controller evaluated at every stage.
+//! Theorem 2's adaptive controller (eqs. 22–28) is composed from an
+//! [`Approximator`] (the basis φ(x) of Δf̂ = Ŵᵀφ) and [`AdaptiveLaw`]s (the
+//! update laws of Ŵ, ε̂, ρ̂), whose estimates are controller state.
 //!
 //! Everything is generic over `T: `[`Scalar`] (f32, f64, dual numbers) and
 //! over the state size `N` by const generics; nothing on the per-step path
@@ -39,6 +42,8 @@
 //! assert!((end.state[0] - (-1.0f64).exp()).abs() < 1e-12);
 //! ```
 
+mod adaptive_law;
+mod approximator;
 mod closed_loop;
 mod controller;
 mod dormand_prince;
@@ -56,6 +61,8 @@ mod switching;
 mod system;
 mod truth;
 
+pub use adaptive_law::AdaptiveLaw;
+pub use approximator::Approximator;
 pub use closed_loop::{ClosedLoop, LoopOutput, LoopState};
 pub use controller::{ControlAction, Controller, ControllerInput, ZeroInput};
 pub use dormand_prince::{AcceptedStep, DormandPrince45, DormandPrinceStepper};
