@@ -6,9 +6,26 @@
 //!   controller, eq. (14), with any [`dobc_core::SlidingSurface`] and
 //!   [`dobc_core::SwitchingLaw`], fed by any
 //!   [`dobc_core::DisturbanceObserver`] through the closed loop.
+//! - [`AdaptiveSmcController`]: Theorem 2's adaptive controller, eq. (25),
+//!   built on eq. (14) with any [`dobc_core::Approximator`] for Δf, any
+//!   [`dobc_core::AdaptiveLaw`]s for Ŵ and ε̂ (the paper's: [`WeightLaw`],
+//!   eq. 26; [`ErrorBoundLaw`], eq. 27) and an optional [`BoundEstimator`]
+//!   for Δu ([`InputBoundEstimator`] with [`InputBoundLaw`], eq. 28, or
+//!   [`NoBoundEstimator`]).
 
+mod adaptive_laws;
+mod adaptive_smc;
+mod bound_estimator;
 mod gains;
+mod regressor;
 mod smc;
 
+pub use adaptive_laws::{
+    ErrorBoundLaw, ErrorBoundSignal, InputBoundLaw, InputBoundSignal, Modification, WeightLaw, WeightSignal,
+    require_symmetric_positive_definite,
+};
+pub use adaptive_smc::AdaptiveSmcController;
+pub use bound_estimator::{BoundEstimator, BoundTerm, InputBoundEstimator, NoBoundEstimator};
 pub use gains::SmcGains;
+pub use regressor::{FnRegressor, Regressor, SquaredStates};
 pub use smc::{SmcController, SmcTerms};

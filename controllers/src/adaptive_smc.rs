@@ -1,0 +1,162 @@
+//! Theorem 2's adaptive controller, eq. (25).
+
+use crate::{BoundEstimator, ErrorBoundSignal, SmcController, WeightSignal};
+use dobc_core::nalgebra::{SMatrix, Vector1};
+use dobc_core::{
+    AdaptiveLaw, Approximator, ControlAction, Controller, ControllerInput, EvalError, Scalar, SlidingSurface,
+    SwitchingLaw,
+};
+
+/// The disturbance-observer-based adaptive sliding-mode controller of
+/// Theorem 2, eq. (25), in the form of SPEC §5:
+///
+/// ```text
+/// u = −(cᵀg1)⁻¹ [ cᵀf − cᵀẋ_d + cᵀg2 d̂ + η s(σ) + κ|cᵀg2|²σ/λ      (eq. 14's bracket)
+///                 + cᵀŴᵀφ(x) + ε̂ ‖c‖ s(σ)
+///                 + (ρ̂ᵀψ) (‖g1‖² ‖c‖² / |cᵀg1|) s(σ) ]                  (25)
+/// Ŵ̇ = Γ φ cᵀ σ   (26),   ε̂̇ = k ‖c‖ |σ|   (27),   ρ̂̇ = Λ |cᵀg1 σ| ψ   (28)
+/// ```
+///
+/// The printed eq. (25) writes the last two terms as ε̂ cᵀcσ/‖cσ‖ and
+/// (ρ̂ᵀψ)²‖g1‖²cᵀcσ / (|cᵀg1σ| ρ̂ᵀψ); the forms above are equal where those
+/// are defined, and finite at σ = 0 and ρ̂ = 0. With a boundary layer,
+/// s(σ) = sat(σ/φ) in all three places.
+///
+/// Composed from:
+/// - the eq. (14) controller (`SmcController`: surface, switching law, η, κ,
+///   authority threshold), whose [`SmcController::terms`] gives σ, s(σ),
+///   cᵀg1 and the bracket;
+/// - any [`Approximator`] with K basis functions over x (Δf̂ = Ŵᵀφ, eq. 22);
+/// - any [`AdaptiveLaw`]s for Ŵ (reading [`WeightSignal`]) and ε̂ (reading
+///   [`ErrorBoundSignal`]), e.g. [`crate::WeightLaw`], [`crate::ErrorBoundLaw`];
+/// - a [`BoundEstimator`] for ρ̂ (or [`crate::NoBoundEstimator`] when there is
+///   no Δu).
+///
+/// Its state is (Ŵ ∈ R^{K×n}, ε̂ ∈ R¹, ρ̂), all zero at t = 0. With the
+/// estimates zero it computes exactly eq. (14)'s u.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AdaptiveSmcController<S, W, T, A, LW, LE, B, const K: usize> {
+    smc: SmcController<S, W, T>,
+    approximator: A,
+    weight_law: LW,
+    error_law: LE,
+    bound_estimator: B,
+}
+
+impl<S, W, T: Scalar, A, LW, LE, B, const K: usize> AdaptiveSmcController<S, W, T, A, LW, LE, B, K> {
+    /// Eq. (25) from the eq. (14) controller, the approximator, the laws of
+    /// Ŵ and ε̂, and the bound estimator.
+    pub fn new(
+        smc: SmcController<S, W, T>,
+        approximator: A,
+        weight_law: LW,
+        error_law: LE,
+        bound_estimator: B,
+    ) -> Self {
+        Self {
+            smc,
+            approximator,
+            weight_law,
+            error_law,
+            bound_estimator,
+        }
+    }
+
+    /// The eq. (14) part.
+    pub fn smc(&self) -> &SmcController<S, W, T> {
+        &self.smc
+    }
+
+    /// The approximator.
+    pub fn approximator(&self) -> &A {
+        &self.approximator
+    }
+
+    /// The law of Ŵ.
+    pub fn weight_law(&self) -> &LW {
+        &self.weight_law
+    }
+
+    /// The law of ε̂.
+    pub fn error_law(&self) -> &LE {
+        &self.error_law
+    }
+
+    /// The bound estimator.
+    pub fn bound_estimator(&self) -> &B {
+        &self.bound_estimator
+    }
+}
+
+impl<T, const N: usize, const K: usize, S, W, A, LW, LE, B> Controller<T, N>
+    for AdaptiveSmcController<S, W, T, A, LW, LE, B, K>
+where
+    T: Scalar,
+    S: SlidingSurface<T, N>,
+    W: SwitchingLaw<T>,
+    A: Approximator<T, N, K>,
+    LW: AdaptiveLaw<T, WeightSignal<T, K, N>, State = SMatrix<T, K, N>>,
+    LE: AdaptiveLaw<T, ErrorBoundSignal<T>, State = Vector1<T>>,
+    B: BoundEstimator<T, N>,
+{
+    type State = (SMatrix<T, K, N>, Vector1<T>, B::State);
+
+    fn initial_state(&self) -> Self::State {
+        (
+            self.weight_law.initial_state(),
+            self.error_law.initial_state(),
+            self.bound_estimator.initial_state(),
+        )
+    }
+
+    #[inline]
+    fn control(
+        &self,
+        input: &ControllerInput<'_, T, N>,
+        state: &Self::State,
+    ) -> Result<ControlAction<T, Self::State>, EvalError> {
+        let (w_hat, eps_hat, rho_hat) = state;
+        let k = self.smc.terms(input)?;
+        let c = *self.smc.surface().coefficients();
+        let phi = self.approximator.features(input.x);
+        let c_norm_sq = c.norm_squared();
+        let c_norm = c_norm_sq.sqrt();
+        let bound = self
+            .bound_estimator
+            .evaluate(input.t, input.x, k.sigma, k.c_g1, rho_hat);
+
+        let learned = c.dot(&w_hat.tr_mul(&phi));
+        let robust = eps_hat[0] * c_norm * k.switch;
+        let input_bound = bound.bound * (input.terms.g1.norm_squared() * c_norm_sq / k.c_g1.abs()) * k.switch;
+        let u = -(k.bracket + learned + robust + input_bound) / k.c_g1;
+
+        let w_rate = self.weight_law.rate(
+            &WeightSignal {
+                sigma: k.sigma,
+                features: phi,
+                c,
+            },
+            w_hat,
+        );
+        let eps_rate = self
+            .error_law
+            .rate(&ErrorBoundSignal { sigma: k.sigma, c_norm }, eps_hat);
+        Ok(ControlAction {
+            u,
+            sigma: Some(k.sigma),
+            state_rate: (w_rate, eps_rate, bound.rate),
+        })
+    }
+
+    fn diagnostic_names(&self) -> Vec<String> {
+        let mut names = vec!["W_hat_norm".to_string(), "eps_hat".to_string()];
+        names.extend(self.bound_estimator.diagnostic_names());
+        names
+    }
+
+    fn diagnostics(&self, state: &Self::State, out: &mut dyn FnMut(T)) {
+        out(state.0.norm());
+        out(state.1[0]);
+        self.bound_estimator.diagnostics(&state.2, out);
+    }
+}
