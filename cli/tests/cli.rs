@@ -23,15 +23,17 @@ fn list_names_every_scenario() {
     }
 }
 
-fn dobc_scenarios_names() -> [&'static str; 7] {
+fn dobc_scenarios_names() -> [&'static str; 9] {
     [
         "pendulum-sign",
         "pendulum-sign-no-ndo",
         "pendulum-sat",
+        "pendulum-adaptive",
         "pendulum-constant-disturbance",
         "pendulum-constant-disturbance-no-ndo",
         "pendulum-tracking",
         "gyro-open-loop",
+        "gyro-adaptive",
     ]
 }
 
@@ -97,4 +99,27 @@ fn unknown_scenario_and_bad_override_are_clear_errors() {
         .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8(out.stderr).unwrap().contains("integrator.dt"));
+}
+
+#[test]
+fn adaptive_runs_write_the_estimate_columns() {
+    let dir = temp_dir("adaptive");
+    for (name, extra) in [
+        (
+            "pendulum-adaptive",
+            &["W_hat_norm", "eps_hat", "rho_hat_1", "rho_hat_2"][..],
+        ),
+        ("gyro-adaptive", &["W_hat_norm", "eps_hat"][..]),
+    ] {
+        let out = dobc()
+            .args(["run", name, "--t-end", "0.1", "--out"])
+            .arg(&dir)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let mut reader = csv::Reader::from_path(dir.join(format!("{name}.csv"))).unwrap();
+        let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+        assert_eq!(&header[9..], extra, "{name}");
+        assert_eq!(reader.records().count(), 101);
+    }
 }

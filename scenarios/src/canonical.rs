@@ -8,10 +8,12 @@ pub const CANONICAL_NAMES: &[&str] = &[
     "pendulum-sign",
     "pendulum-sign-no-ndo",
     "pendulum-sat",
+    "pendulum-adaptive",
     "pendulum-constant-disturbance",
     "pendulum-constant-disturbance-no-ndo",
     "pendulum-tracking",
     "gyro-open-loop",
+    "gyro-adaptive",
 ];
 
 /// The canonical scenario called `name`, if there is one.
@@ -94,6 +96,36 @@ pub fn canonical(name: &str) -> Option<ScenarioSpec> {
             t_end: 20.0,
             integrator: rk4(),
         },
+        "pendulum-adaptive" => ScenarioSpec {
+            name: name.into(),
+            description: "Figs. 7-8: NDO + adaptive SMC (eq. 25) with RBF network, eps_hat and rho_hat, under Delta f and Delta u"
+                .into(),
+            truth: TruthSpec {
+                disturbance: vec![DisturbanceTerm::SineOfStateProduct { amplitude: 0.2 }],
+                model_error: ModelErrorSpec::Pendulum { a: -0.2, b: -0.15 },
+                input_uncertainty: InputUncertaintySpec::Quadratic { a: -0.3, b: -0.2 },
+            },
+            controller: adaptive(Some(BoundEstimatorSpec {
+                regressor: RegressorSpec::SquaredStates,
+                lambda: MatrixSpec::ScaledIdentity { scale: 1.0 },
+                leakage: None,
+                dead_zone: None,
+            })),
+            ..pendulum_base(sat())
+        },
+        "gyro-adaptive" => ScenarioSpec {
+            name: name.into(),
+            description: "Figs. 11-14: the gyro tracking x1 -> 0.2 with NDO (p = 10 x2) + adaptive SMC (eq. 25)".into(),
+            plant: gyro_plant(),
+            truth: gyro_truth(),
+            observer: ObserverSpec::Ndo { l: vec![0.0, 10.0] },
+            controller: adaptive(None),
+            reference: ReferenceSpec::Constant { state: vec![0.2, 0.0] },
+            x0: vec![0.001, 0.5],
+            d_hat0: 0.1,
+            t_end: 20.0,
+            integrator: rk4(),
+        },
         _ => return None,
     };
     Some(s)
@@ -128,6 +160,40 @@ fn smc(eta: f64, switching: SwitchingSpec) -> ControllerSpec {
         kappa: 0.25,
         switching,
         min_gain: 1e-2,
+    }
+}
+
+/// Eq. (25) with c = [1, 1], η = 1, κ = 1/4, sat(σ/0.05), and SPEC §7's
+/// adaptive design: 10 Gaussian nodes at (aᵢ, aᵢ), aᵢ = −1 + 2i/9, widths 1,
+/// Γ = 10 I, k = 0.5; the paper's laws (no projection, leakage or dead zone).
+fn adaptive(bound_estimator: Option<BoundEstimatorSpec>) -> ControllerSpec {
+    ControllerSpec::Adaptive {
+        c: vec![1.0, 1.0],
+        eta: 1.0,
+        kappa: 0.25,
+        switching: sat(),
+        min_gain: 1e-2,
+        approximator: ApproximatorSpec {
+            basis: BasisKind::Gaussian,
+            nodes: NodesSpec::Diagonal {
+                count: 10,
+                from: -1.0,
+                to: 1.0,
+                width: 1.0,
+            },
+        },
+        weight_law: WeightLawSpec {
+            gamma: MatrixSpec::ScaledIdentity { scale: 10.0 },
+            max_norm: None,
+            leakage: None,
+            dead_zone: None,
+        },
+        error_law: ErrorLawSpec {
+            k: 0.5,
+            leakage: None,
+            dead_zone: None,
+        },
+        bound_estimator,
     }
 }
 

@@ -7,12 +7,14 @@
 //! ([`with_closed_loop`]) and runs it ([`run`]) into a [`RowSink`] with the
 //! columns of SPEC §8.
 
+mod adaptive;
 mod build;
 mod canonical;
 mod error;
 mod run;
 mod spec;
 
+pub use adaptive::{SUPPORTED_NODE_COUNTS, SpecApproximator};
 pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference};
 pub use canonical::{CANONICAL_NAMES, all_canonical, canonical};
 pub use error::{RunFailure, ScenarioError};

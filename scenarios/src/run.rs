@@ -1,8 +1,12 @@
 //! Turning a [`ScenarioSpec`] into a typed closed loop and running it.
 
+use crate::adaptive::{self, SpecApproximator};
 use crate::build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference, switching, vector};
 use crate::{ScenarioError, spec::*};
-use dobc_controllers::{SmcController, SmcGains};
+use dobc_controllers::{
+    AdaptiveSmcController, ErrorBoundLaw, InputBoundEstimator, NoBoundEstimator, SmcController, SmcGains,
+    SquaredStates, WeightLaw,
+};
 use dobc_core::nalgebra::SVector;
 use dobc_core::{
     ClosedLoop, Controller, DisturbanceObserver, DormandPrince45, Integrator, LinearSurface, LoopOutput, LoopState,
@@ -146,6 +150,73 @@ impl<T: Scalar, V: LoopVisitor<T>> Parts<'_, T, V> {
                 min_gain,
             } => {
                 let controller = smc::<T>(c, *eta, *kappa, sw, *min_gain)?;
+                Ok(self.finish(ClosedLoop::new(truth, observer, controller, reference)))
+            }
+            ControllerSpec::Adaptive {
+                c,
+                eta,
+                kappa,
+                switching: sw,
+                min_gain,
+                approximator,
+                ..
+            } => {
+                let base = smc::<T>(c, *eta, *kappa, sw, *min_gain)?;
+                let k = adaptive::node_count(approximator)?;
+                // One arm per entry of SUPPORTED_NODE_COUNTS.
+                match k {
+                    10 => self.with_adaptive::<_, _, 10>(truth, observer, reference, base),
+                    25 => self.with_adaptive::<_, _, 25>(truth, observer, reference, base),
+                    _ => Err(ScenarioError::invalid(
+                        "controller.approximator.nodes",
+                        format!("{k} nodes are not compiled in"),
+                    )),
+                }
+            }
+        }
+    }
+
+    /// Eq. (25) with K nodes, with or without the Δu bound estimator.
+    fn with_adaptive<P: TruePlant<T, N>, O: DisturbanceObserver<T, N>, const K: usize>(
+        self,
+        truth: P,
+        observer: O,
+        reference: SpecReference<T>,
+        base: SmcController<LinearSurface<T, N>, dobc_core::Switching<T>, T>,
+    ) -> Result<V::Output, ScenarioError> {
+        let ControllerSpec::Adaptive {
+            approximator,
+            weight_law,
+            error_law,
+            bound_estimator,
+            ..
+        } = &self.spec.controller
+        else {
+            return Err(ScenarioError::invalid("controller", "not the adaptive controller"));
+        };
+        let approximator: SpecApproximator<T, K> = adaptive::approximator(approximator)?;
+        let weight_law: WeightLaw<T, K> = adaptive::weight_law(weight_law)?;
+        let error_law: ErrorBoundLaw<T> = adaptive::error_law(error_law)?;
+        match bound_estimator {
+            None => {
+                let controller = AdaptiveSmcController::<_, _, _, _, _, _, _, K>::new(
+                    base,
+                    approximator,
+                    weight_law,
+                    error_law,
+                    NoBoundEstimator,
+                );
+                Ok(self.finish(ClosedLoop::new(truth, observer, controller, reference)))
+            }
+            Some(b) => {
+                let bound = InputBoundEstimator::<_, _, N>::new(SquaredStates, adaptive::input_bound_law::<T>(b)?);
+                let controller = AdaptiveSmcController::<_, _, _, _, _, _, _, K>::new(
+                    base,
+                    approximator,
+                    weight_law,
+                    error_law,
+                    bound,
+                );
                 Ok(self.finish(ClosedLoop::new(truth, observer, controller, reference)))
             }
         }

@@ -177,6 +177,7 @@ pub enum SwitchingSpec {
 /// The controller.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+#[allow(clippy::large_enum_variant)] // built once per run, never on the per-step path; no boxes in the data
 pub enum ControllerSpec {
     /// u ≡ 0.
     OpenLoop,
@@ -193,6 +194,159 @@ pub enum ControllerSpec {
         /// Threshold on |cᵀg1| below which control authority is lost.
         min_gain: f64,
     },
+    /// Theorem 2's adaptive controller, eq. (25), with the laws (26)–(28).
+    Adaptive {
+        /// Sliding-surface coefficients c (eq. 2).
+        c: Vec<f64>,
+        /// η > 0.
+        eta: f64,
+        /// κ ≥ 1/4.
+        kappa: f64,
+        /// s(σ), used in all three switching places of eq. (25).
+        switching: SwitchingSpec,
+        /// Threshold on |cᵀg1| below which control authority is lost.
+        min_gain: f64,
+        /// The basis φ(x) of Δf̂ = Ŵᵀφ (eq. 22).
+        approximator: ApproximatorSpec,
+        /// The law of Ŵ (eq. 26).
+        weight_law: WeightLawSpec,
+        /// The law of ε̂ (eq. 27).
+        error_law: ErrorLawSpec,
+        /// The estimator of the Δu bound, ρ̂ (eq. 28); absent: no ρ̂ term.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        bound_estimator: Option<BoundEstimatorSpec>,
+    },
+}
+
+/// The kind of basis functions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BasisKind {
+    /// φᵢ = exp(−‖x − cᵢ‖²/bᵢ²) (the paper's RBF network).
+    Gaussian,
+    /// φᵢ = gᵢ / Σⱼ gⱼ with the same Gaussians (fuzzy basis functions).
+    NormalizedGaussian,
+}
+
+/// Where the nodes of the basis sit (the number of nodes is K).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum NodesSpec {
+    /// cᵢ = (aᵢ, …, aᵢ), aᵢ = from + (to − from)·i/(count − 1).
+    Diagonal {
+        /// K.
+        count: usize,
+        /// a₀.
+        from: f64,
+        /// a_{K−1}.
+        to: f64,
+        /// Common width b.
+        width: f64,
+    },
+    /// A regular grid over [lower, upper] with `per_axis` points per axis.
+    Grid {
+        /// Points along each axis (K = per_axisⁿ).
+        per_axis: usize,
+        /// Lower corner.
+        lower: Vec<f64>,
+        /// Upper corner.
+        upper: Vec<f64>,
+        /// Common width b.
+        width: f64,
+    },
+    /// Centres and widths given one by one.
+    Explicit {
+        /// cᵢ, one list of n coordinates per node.
+        centres: Vec<Vec<f64>>,
+        /// bᵢ, one per node.
+        widths: Vec<f64>,
+    },
+}
+
+/// The approximator of eq. (22).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ApproximatorSpec {
+    /// Gaussian or normalised Gaussian.
+    pub basis: BasisKind,
+    /// The nodes.
+    pub nodes: NodesSpec,
+}
+
+/// A square gain matrix (Γ, Λ).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum MatrixSpec {
+    /// scale · I.
+    ScaledIdentity {
+        /// The scale.
+        scale: f64,
+    },
+    /// diag(values).
+    Diagonal {
+        /// The diagonal.
+        values: Vec<f64>,
+    },
+    /// Every entry, row by row.
+    Full {
+        /// The rows.
+        rows: Vec<Vec<f64>>,
+    },
+}
+
+/// The law of Ŵ, eq. (26), and its options (all off by default).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WeightLawSpec {
+    /// Γ (K×K, symmetric positive definite).
+    pub gamma: MatrixSpec,
+    /// Projection onto ‖Ŵ‖_F ≤ max_norm.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_norm: Option<f64>,
+    /// σ-modification rate ν ≥ 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub leakage: Option<f64>,
+    /// No learning while |σ| < dead_zone.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dead_zone: Option<f64>,
+}
+
+/// The law of ε̂, eq. (27), and its options (off by default).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ErrorLawSpec {
+    /// k > 0.
+    pub k: f64,
+    /// σ-modification rate ν ≥ 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub leakage: Option<f64>,
+    /// No learning while |σ| < dead_zone.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dead_zone: Option<f64>,
+}
+
+/// The bounding functions ψ(x, t) of Assumption 2.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum RegressorSpec {
+    /// ψ = [x1², …, xn²] (so p = n).
+    SquaredStates,
+}
+
+/// The estimator of ρ* in |Δu| ≤ ψᵀρ*, eq. (28), and its options.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BoundEstimatorSpec {
+    /// ψ(x, t).
+    pub regressor: RegressorSpec,
+    /// Λ (p×p, symmetric positive definite).
+    pub lambda: MatrixSpec,
+    /// σ-modification rate ν ≥ 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub leakage: Option<f64>,
+    /// No learning while |σ| < dead_zone.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dead_zone: Option<f64>,
 }
 
 /// The reference x_d(t).
