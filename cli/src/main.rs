@@ -1,10 +1,15 @@
-//! `dobc`: run the canonical scenarios of Chen & Chen (2010).
-
-mod csv_sink;
+//! `dobc`: reproduce Chen & Chen (2010), and run its scenarios or your own.
+//!
+//! * `dobc reproduce [--out DIR]` runs every canonical scenario and writes
+//!   their records, the paper's Figures 1–14 (and more) as SVG and PNG, and
+//!   `summary.md` / `summary.json` with the metrics and the checks against
+//!   the paper's figures.
+//! * `dobc run NAME` or `dobc run --config FILE.toml` runs one scenario into
+//!   `DIR/NAME.csv`; `dobc run NAME --dump-config` prints it as TOML.
+//! * `dobc list` names the canonical scenarios.
 
 use clap::{Parser, Subcommand};
-use csv_sink::CsvSink;
-use dobc_scenarios::{CANONICAL_NAMES, ScenarioError, ScenarioSpec, Summary, canonical};
+use dobc_scenarios::{CANONICAL_NAMES, CsvSink, ScenarioError, ScenarioSpec, Summary, canonical};
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::PathBuf;
@@ -20,16 +25,35 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Reproduce the paper: run every scenario, draw the figures, write summary.md and summary.json.
+    Reproduce(ReproduceArgs),
     /// List the canonical scenarios.
     List,
-    /// Run one scenario and write its record to DIR/NAME.csv.
+    /// Run one scenario (canonical, or from a TOML file) and write its record to DIR/NAME.csv.
     Run(RunArgs),
+}
+
+#[derive(Debug, clap::Args)]
+struct ReproduceArgs {
+    /// Output folder (created if missing).
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// Shorten every scenario to this horizon (s); the paper checks are then not meaningful.
+    #[arg(long)]
+    t_end: Option<f64>,
 }
 
 #[derive(Debug, clap::Args)]
 struct RunArgs {
     /// Scenario name (see `dobc list`).
-    name: String,
+    #[arg(required_unless_present = "config", conflicts_with = "config")]
+    name: Option<String>,
+    /// Run the scenario described in this TOML file (see `--dump-config` for the layout).
+    #[arg(long, value_name = "FILE.toml")]
+    config: Option<PathBuf>,
+    /// Print the scenario as TOML (after any overrides) instead of running it.
+    #[arg(long)]
+    dump_config: bool,
     /// Output folder (created if missing).
     #[arg(long, default_value = "out")]
     out: PathBuf,
@@ -49,22 +73,72 @@ struct RunArgs {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match cli.command {
+    let result = match cli.command {
         Command::List => {
             for name in CANONICAL_NAMES {
                 let spec = canonical(name).map(|s| s.description).unwrap_or_default();
                 println!("{name:<40} {spec}");
             }
-            ExitCode::SUCCESS
+            Ok(())
         }
-        Command::Run(args) => match run(&args) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(message) => {
-                eprintln!("error: {message}");
-                ExitCode::FAILURE
-            }
-        },
+        Command::Run(args) => run(&args),
+        Command::Reproduce(args) => reproduce(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
     }
+}
+
+fn reproduce(args: &ReproduceArgs) -> Result<(), String> {
+    let start = std::time::Instant::now();
+    let options = dobc_reproduce::Options {
+        t_end: args.t_end,
+        ..dobc_reproduce::Options::new(&args.out)
+    };
+    let report = dobc_reproduce::reproduce(&options).map_err(|e| e.to_string())?;
+    let elapsed = start.elapsed();
+    for s in &report.scenarios {
+        let verdict = if s.pass { "pass" } else { "FAIL" };
+        let outcome = match &s.outcome {
+            dobc_reproduce::Outcome::Completed => "completed".to_string(),
+            dobc_reproduce::Outcome::Failed { t, .. } => format!("failed at t = {t:.3} s"),
+        };
+        println!("{:<40} {outcome:<28} {verdict}", s.name);
+    }
+    let drawn = report
+        .figures
+        .iter()
+        .filter(|f| matches!(f.status, dobc_reproduce::FigureStatus::Rendered { .. }))
+        .count();
+    println!("figures: {drawn} drawn (SVG + PNG)");
+    for (file, reason) in report.skipped_figures() {
+        println!("  {file}: skipped: {reason}");
+    }
+    for f in &report.figures {
+        if let dobc_reproduce::FigureStatus::Failed { error } = &f.status {
+            println!("  {}: FAILED: {error}", f.file);
+        }
+    }
+    println!(
+        "summary: {} and {}",
+        args.out.join("summary.md").display(),
+        args.out.join("summary.json").display()
+    );
+    println!("took {:.2} s", elapsed.as_secs_f64());
+    if !report.all_figures_drawn {
+        return Err("some figures could not be drawn".into());
+    }
+    if !report.all_checks_pass {
+        return Err(format!(
+            "some checks against the paper fail: see {}",
+            args.out.join("summary.md").display()
+        ));
+    }
+    Ok(())
 }
 
 fn apply_overrides(spec: &mut ScenarioSpec, args: &RunArgs) -> Result<(), String> {
@@ -94,15 +168,23 @@ fn print_summary(s: &Summary) {
     );
 }
 
+fn load_spec(args: &RunArgs) -> Result<ScenarioSpec, String> {
+    if let Some(path) = &args.config {
+        return dobc_scenarios::load_toml_file(path).map_err(|e| format!("{}: {e}", path.display()));
+    }
+    let name = args.name.as_deref().unwrap_or_default();
+    canonical(name).ok_or_else(|| format!("unknown scenario `{name}`; known: {}", CANONICAL_NAMES.join(", ")))
+}
+
 fn run(args: &RunArgs) -> Result<(), String> {
-    let mut spec = canonical(&args.name).ok_or_else(|| {
-        format!(
-            "unknown scenario `{}`; known: {}",
-            args.name,
-            CANONICAL_NAMES.join(", ")
-        )
-    })?;
+    let mut spec = load_spec(args)?;
     apply_overrides(&mut spec, args)?;
+    if args.dump_config {
+        print!("{}", dobc_scenarios::to_toml(&spec).map_err(|e| e.to_string())?);
+        return Ok(());
+    }
+    // A bad value is reported before any file is created.
+    dobc_scenarios::validate(&spec).map_err(|e| e.to_string())?;
     std::fs::create_dir_all(&args.out).map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
     let path = args.out.join(format!("{}.csv", spec.name));
     let file = File::create(&path).map_err(|e| format!("cannot create {}: {e}", path.display()))?;

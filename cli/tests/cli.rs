@@ -89,6 +89,8 @@ fn unknown_scenario_and_bad_override_are_clear_errors() {
             .unwrap()
             .contains("unknown scenario `nope`")
     );
+    let out = dobc().args(["run"]).output().unwrap();
+    assert!(!out.status.success(), "a name or --config is required");
     let dir = temp_dir("bad");
     let out = dobc()
         .args(["run", "pendulum-sat", "--dt", "-1", "--out"])
@@ -97,4 +99,73 @@ fn unknown_scenario_and_bad_override_are_clear_errors() {
         .unwrap();
     assert!(!out.status.success());
     assert!(String::from_utf8(out.stderr).unwrap().contains("integrator.dt"));
+}
+
+#[test]
+fn dump_config_loads_back_and_runs_the_same_record() {
+    let dir = temp_dir("config");
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dobc()
+        .args(["run", "pendulum-tracking", "--dump-config"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let toml = dir.join("mine.toml");
+    std::fs::write(&toml, &out.stdout).unwrap();
+    let run = |args: &[&str], sub: &str| {
+        let o = dobc()
+            .args(args)
+            .args(["--t-end", "0.5", "--out"])
+            .arg(dir.join(sub))
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        std::fs::read(dir.join(sub).join("pendulum-tracking.csv")).unwrap()
+    };
+    let from_name = run(&["run", "pendulum-tracking"], "a");
+    let from_file = run(&["run", "--config", toml.to_str().unwrap()], "b");
+    assert_eq!(from_name, from_file);
+}
+
+#[test]
+fn config_with_an_unknown_key_names_key_and_line() {
+    let dir = temp_dir("badconfig");
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dobc().args(["run", "pendulum-sat", "--dump-config"]).output().unwrap();
+    let text = String::from_utf8(out.stdout)
+        .unwrap()
+        .replace("\nphi = 0.05\n", "\nphi = 0.05\nphii = 1.0\n");
+    let line = text.lines().position(|l| l.starts_with("phii")).unwrap() + 1;
+    let toml = dir.join("bad.toml");
+    std::fs::write(&toml, text).unwrap();
+    let out = dobc().args(["run", "--config"]).arg(&toml).output().unwrap();
+    assert!(!out.status.success());
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(stderr.contains(&format!("line {line}")), "{stderr}");
+    assert!(stderr.contains("controller.switching.phii"), "{stderr}");
+}
+
+#[test]
+fn reproduce_on_a_short_horizon_writes_records_figures_and_summary() {
+    let dir = temp_dir("reproduce");
+    let out = dobc()
+        .args(["reproduce", "--t-end", "0.2", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    // A 0.2 s horizon cannot meet the paper's ranges: non-zero exit, files written.
+    assert!(!out.status.success());
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert!(stdout.contains("figures:") && stdout.contains("took"), "{stdout}");
+    for f in [
+        "summary.md",
+        "summary.json",
+        "pendulum-sat.csv",
+        "fig05-pendulum-sat-u.png",
+        "fig05-pendulum-sat-u.svg",
+    ] {
+        assert!(dir.join(f).is_file(), "{f} missing");
+    }
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(stderr.contains("checks against the paper fail"), "{stderr}");
 }

@@ -5,16 +5,21 @@
 //! used by the CLI, the tests and the benches; and the runner that turns a
 //! spec into a typed, monomorphised [`dobc_core::ClosedLoop`]
 //! ([`with_closed_loop`]) and runs it ([`run`]) into a [`RowSink`] with the
-//! columns of SPEC §8.
+//! columns of SPEC §8 — for example a [`CsvSink`]. Scenario files: a spec
+//! as TOML ([`to_toml`], [`from_toml`]), with errors naming key and line.
 
 mod build;
 mod canonical;
+mod config;
+mod csv_sink;
 mod error;
 mod run;
 mod spec;
 
 pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference};
 pub use canonical::{CANONICAL_NAMES, all_canonical, canonical};
+pub use config::{ConfigError, from_toml, load_toml_file, to_toml};
+pub use csv_sink::CsvSink;
 pub use error::{RunFailure, ScenarioError};
-pub use run::{LoopVisitor, RowSink, Summary, column_names, run, with_closed_loop};
+pub use run::{LoopVisitor, RowSink, Summary, column_names, run, validate, with_closed_loop};
 pub use spec::*;

@@ -333,3 +333,25 @@ pub fn run<T: Scalar, K: RowSink>(
         },
     )?
 }
+
+/// Checks every value of `spec` as [`run`] would (building the closed loop),
+/// without running it.
+pub fn validate(spec: &ScenarioSpec) -> Result<(), ScenarioError> {
+    struct Check;
+    impl LoopVisitor<f64> for Check {
+        type Output = ();
+        fn visit<P, O, C, R>(
+            self,
+            _closed_loop: ClosedLoop<N, P, O, C, R>,
+            _initial: LoopState<f64, N, O::State, C::State>,
+            _settings: RunSettings<f64>,
+        ) where
+            P: TruePlant<f64, N>,
+            O: DisturbanceObserver<f64, N>,
+            C: Controller<f64, N>,
+            R: Reference<f64, N>,
+        {
+        }
+    }
+    with_closed_loop::<f64, _>(spec, Check)
+}

@@ -1,6 +1,6 @@
 //! The run record of SPEC §8, streamed to a CSV file.
 
-use dobc_scenarios::RowSink;
+use crate::RowSink;
 use std::io::Write;
 
 /// Writes one header line, then one line per row: comma-separated values in

@@ -1,0 +1,14 @@
+//! # dobc-examples
+//!
+//! dobc used as a downstream crate would use it. Each example is a
+//! `[[example]]` with `test = true`, so `cargo test --workspace` runs it
+//! (its `#[test]` calls the same `run()` that `main` calls); run one by hand
+//! with `cargo run -p dobc-examples --example NAME`.
+//!
+//! * `mass_spring_damper` — a custom plant (a mass–spring–damper with
+//!   Coulomb friction the controller does not know), written from scratch
+//!   by implementing [`dobc_core::Plant`] and [`dobc_core::Disturbance`],
+//!   controlled by the NDO (eqs. 9–12) and the SMC of eq. (14).
+//! * `f32_controller` — the same loop in `f32` and in `f64`, side by side.
+//! * `swap_observer` — the same loop with the NDO and without it: the
+//!   observer is swapped in one line.

@@ -1,0 +1,369 @@
+//! # dobc-reproduce
+//!
+//! Reproduces M. Chen and W.-H. Chen (2010): runs every canonical scenario
+//! (SPEC §7, [`dobc_scenarios::CANONICAL_NAMES`]) at full resolution and
+//! writes, into one folder,
+//!
+//! * `NAME.csv` per scenario — the SPEC §8 record, as `dobc run` writes it;
+//! * the figures of [`figures::FIGURES`] as SVG and PNG — the paper's
+//!   Figures 1–14 re-drawn from our runs, then the beyond-the-paper ones;
+//! * `summary.md` and `summary.json` — per scenario the [`metrics::Metrics`]
+//!   (settling time, IAE, ISE, max |u|, total variation of u, RMS d̃, final
+//!   |e|, defined in [`metrics`]) beside the ranges read off the paper's
+//!   figures ([`checks`]), with pass/fail.
+//!
+//! The metrics are accumulated while the rows stream past ([`MetricsSink`]),
+//! next to the CSV writer ([`Tee`]). Scenarios run in parallel (rayon), and
+//! so do the figures; every output file is deterministic (timings are only
+//! printed, never written).
+//!
+//! A scenario that ends in an error is a result, not a failure of
+//! `reproduce`: the no-observer stress case is *expected* to fail (the pole
+//! falls), and its check passes when it does.
+//!
+//! ```no_run
+//! let report = dobc_reproduce::reproduce(&dobc_reproduce::Options::new("out"))?;
+//! assert!(report.all_checks_pass);
+//! # Ok::<(), dobc_reproduce::ReproduceError>(())
+//! ```
+
+pub mod checks;
+pub mod figures;
+mod font;
+pub mod metrics;
+mod summary;
+mod tee;
+
+pub use checks::{Check, ExpectedOutcome};
+pub use figures::{FIGURES, FigureSpec, Quantity, SeriesSpec, Trace};
+pub use metrics::{Metrics, MetricsSink};
+pub use summary::{markdown, write_summary};
+pub use tee::Tee;
+
+use dobc_scenarios::{CsvSink, ScenarioError, ScenarioSpec, all_canonical};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::collections::HashMap;
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+/// What to reproduce, and where.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Output folder (created if missing).
+    pub out: PathBuf,
+    /// Shorten every scenario to this horizon (s), for quick tries and
+    /// tests; the paper checks are then not meaningful.
+    pub t_end: Option<f64>,
+    /// The scenarios to run (default: every canonical one).
+    pub scenarios: Vec<ScenarioSpec>,
+}
+
+impl Options {
+    /// Every canonical scenario, full horizon, into `out`.
+    pub fn new(out: impl Into<PathBuf>) -> Self {
+        Self {
+            out: out.into(),
+            t_end: None,
+            scenarios: all_canonical(),
+        }
+    }
+}
+
+/// Why `reproduce` could not do its job (a scenario that fails as a run is
+/// not such an error: it is reported in its [`ScenarioReport`]).
+#[derive(Debug, Error)]
+pub enum ReproduceError {
+    /// A file or folder could not be written.
+    #[error("cannot write {}: {source}", path.display())]
+    Io {
+        /// The path.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// A scenario is invalid (it could not be built).
+    #[error("scenario `{name}`: {source}")]
+    Scenario {
+        /// Its name.
+        name: String,
+        /// The cause.
+        source: ScenarioError,
+    },
+    /// The summary could not be serialised.
+    #[error("cannot serialise the summary: {0}")]
+    Json(#[from] serde_json::Error),
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> ReproduceError + '_ {
+    move |source| ReproduceError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "status", rename_all = "kebab-case")]
+pub enum Outcome {
+    /// It reached t_end.
+    Completed,
+    /// It ended in an error at `t`.
+    Failed {
+        /// Time of the last recorded row (s).
+        t: f64,
+        /// The error.
+        error: String,
+    },
+}
+
+/// One scenario's results.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ScenarioReport {
+    /// Scenario name.
+    pub name: String,
+    /// What it is.
+    pub description: String,
+    /// Horizon it was run to (s).
+    pub t_end: f64,
+    /// The record's file name in the output folder.
+    pub csv: String,
+    /// The paper's figures drawn from it.
+    pub paper_figures: Vec<u8>,
+    /// How it was expected to end.
+    pub expected_outcome: ExpectedOutcome,
+    /// How it ended.
+    pub outcome: Outcome,
+    /// Whether the outcome is the expected one.
+    pub outcome_as_expected: bool,
+    /// The metrics (up to the failure, for a failed run).
+    pub metrics: Metrics,
+    /// The checks against the paper's figures.
+    pub checks: Vec<Check>,
+    /// Outcome as expected and every check passes.
+    pub pass: bool,
+}
+
+/// A check across two scenarios.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ComparisonReport {
+    /// The scenarios compared.
+    pub scenarios: [String; 2],
+    /// The check.
+    pub check: Check,
+}
+
+/// What became of one figure.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "status", rename_all = "kebab-case")]
+pub enum FigureStatus {
+    /// Drawn: the two file names.
+    Rendered {
+        /// The SVG file.
+        svg: String,
+        /// The PNG file.
+        png: String,
+    },
+    /// Not drawn, for `reason` (a scenario it needs is not registered).
+    Skipped {
+        /// Why.
+        reason: String,
+    },
+    /// Drawing failed.
+    Failed {
+        /// The error.
+        error: String,
+    },
+}
+
+/// One figure's entry in the report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FigureReport {
+    /// File stem.
+    pub file: String,
+    /// The paper's figure number (`None`: beyond the paper).
+    pub paper_figure: Option<u8>,
+    /// Caption.
+    pub caption: String,
+    /// What became of it.
+    pub status: FigureStatus,
+}
+
+/// Everything `reproduce` did.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Report {
+    /// The horizon override, if any (then the checks are not meaningful).
+    pub t_end_override: Option<f64>,
+    /// Per scenario, in the order run.
+    pub scenarios: Vec<ScenarioReport>,
+    /// Checks across scenarios.
+    pub comparisons: Vec<ComparisonReport>,
+    /// Per figure, in [`FIGURES`] order.
+    pub figures: Vec<FigureReport>,
+    /// Every scenario and comparison passes (skipped comparisons aside).
+    pub all_checks_pass: bool,
+    /// No figure failed to draw (skipped ones aside).
+    pub all_figures_drawn: bool,
+}
+
+impl Report {
+    /// The figures skipped, with their reasons.
+    pub fn skipped_figures(&self) -> Vec<(&str, &str)> {
+        self.figures
+            .iter()
+            .filter_map(|f| match &f.status {
+                FigureStatus::Skipped { reason } => Some((f.file.as_str(), reason.as_str())),
+                _ => None,
+            })
+            .collect()
+    }
+}
+
+/// Runs one scenario into its CSV, its metrics and its trace.
+fn run_one(spec: &ScenarioSpec, out: &Path) -> Result<(ScenarioReport, Trace), ReproduceError> {
+    let csv = format!("{}.csv", spec.name);
+    let path = out.join(&csv);
+    let file = File::create(&path).map_err(io_err(&path))?;
+    let mut sink = Tee {
+        a: CsvSink::new(BufWriter::new(file)),
+        b: Tee {
+            a: MetricsSink::new(),
+            b: Trace::default(),
+        },
+    };
+    let result = dobc_scenarios::run::<f64, _>(spec, 1, &mut sink);
+    let Tee {
+        a: csv_sink,
+        b: Tee { a: metrics, b: trace },
+    } = sink;
+    csv_sink.finish().map_err(io_err(&path))?;
+    let mut metrics = metrics.metrics();
+    let outcome = match result {
+        Ok(_) => Outcome::Completed,
+        Err(ScenarioError::Run(f)) => {
+            metrics.settling_time = None;
+            Outcome::Failed {
+                t: f.summary.t_final,
+                error: f.error.to_string(),
+            }
+        }
+        Err(source) => {
+            let _ = std::fs::remove_file(&path);
+            return Err(ReproduceError::Scenario {
+                name: spec.name.clone(),
+                source,
+            });
+        }
+    };
+    let expected_outcome = checks::expected_outcome(&spec.name);
+    let outcome_as_expected = matches!(
+        (expected_outcome, &outcome),
+        (ExpectedOutcome::Completes, Outcome::Completed) | (ExpectedOutcome::Fails, Outcome::Failed { .. })
+    );
+    let checks = checks::checks_for(&spec.name, &metrics);
+    let pass = outcome_as_expected && checks.iter().all(|c| c.pass);
+    let mut paper_figures: Vec<u8> = FIGURES
+        .iter()
+        .filter(|f| f.series.iter().any(|s| s.scenario == spec.name))
+        .filter_map(|f| f.paper_figure)
+        .collect();
+    paper_figures.dedup();
+    Ok((
+        ScenarioReport {
+            name: spec.name.clone(),
+            description: spec.description.clone(),
+            t_end: spec.t_end,
+            csv,
+            paper_figures,
+            expected_outcome,
+            outcome,
+            outcome_as_expected,
+            metrics,
+            checks,
+            pass,
+        },
+        trace,
+    ))
+}
+
+/// Runs the scenarios of `options`, writes their records, the figures and
+/// the summary into `options.out`, and returns the report.
+pub fn reproduce(options: &Options) -> Result<Report, ReproduceError> {
+    let out = &options.out;
+    std::fs::create_dir_all(out).map_err(io_err(out))?;
+    let specs: Vec<ScenarioSpec> = options
+        .scenarios
+        .iter()
+        .map(|s| ScenarioSpec {
+            t_end: options.t_end.unwrap_or(s.t_end),
+            ..s.clone()
+        })
+        .collect();
+    let runs = specs
+        .par_iter()
+        .map(|s| run_one(s, out))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut scenarios = Vec::with_capacity(runs.len());
+    let mut traces = HashMap::new();
+    for (report, trace) in runs {
+        traces.insert(report.name.clone(), trace);
+        scenarios.push(report);
+    }
+    let by_name: HashMap<&str, &ScenarioReport> = scenarios.iter().map(|s| (s.name.as_str(), s)).collect();
+    let comparisons: Vec<ComparisonReport> = checks::comparisons()
+        .into_iter()
+        .filter_map(|c| {
+            let a = by_name.get(c.scenarios[0])?;
+            let b = by_name.get(c.scenarios[1])?;
+            let value = (c.measure)(&a.metrics, &b.metrics);
+            Some(ComparisonReport {
+                scenarios: c.scenarios.map(String::from),
+                check: Check {
+                    quantity: c.quantity.to_string(),
+                    expected: c.expected.to_string(),
+                    bound: c.bound.describe(),
+                    value,
+                    pass: c.bound.holds(value),
+                },
+            })
+        })
+        .collect();
+    let figures: Vec<FigureReport> = FIGURES
+        .par_iter()
+        .map(|f| {
+            let missing = f.scenarios().into_iter().find(|s| !traces.contains_key(*s));
+            let status = match missing {
+                Some(s) => FigureStatus::Skipped {
+                    reason: format!("scenario `{s}` not available"),
+                },
+                None => match figures::render(f, &traces, out) {
+                    Ok(_) => FigureStatus::Rendered {
+                        svg: format!("{}.svg", f.file),
+                        png: format!("{}.png", f.file),
+                    },
+                    Err(error) => FigureStatus::Failed { error },
+                },
+            };
+            FigureReport {
+                file: f.file.to_string(),
+                paper_figure: f.paper_figure,
+                caption: f.caption.to_string(),
+                status,
+            }
+        })
+        .collect();
+    let all_checks_pass = scenarios.iter().all(|s| s.pass) && comparisons.iter().all(|c| c.check.pass);
+    let all_figures_drawn = !figures.iter().any(|f| matches!(f.status, FigureStatus::Failed { .. }));
+    let report = Report {
+        t_end_override: options.t_end,
+        scenarios,
+        comparisons,
+        figures,
+        all_checks_pass,
+        all_figures_drawn,
+    };
+    write_summary(&report, out)?;
+    Ok(report)
+}

@@ -1,0 +1,226 @@
+//! Performance metrics of one run, computed while the rows stream past.
+//!
+//! With the tracking error $e = x_1 - x_{1d}$, the error vector
+//! $\bar e = x - x_d$ and the estimation error $\tilde d = d - \hat d$,
+//! over the recorded rows $t_0 = 0 < t_1 < \dots < t_K$ (every integration
+//! step, so "full resolution"):
+//!
+//! * **settling time** (2 % band): with $\beta = 0.02\,\lVert\bar e(0)\rVert_2$,
+//!   $$T_s = \min\{\, t_k : \lVert \bar e(t_j) \rVert_2 \le \beta \text{ for every } j \ge k \,\}.$$
+//!   It is undefined (`None`) when the last row lies outside the band, when
+//!   $\bar e(0) = 0$, or when the run failed. The band is relative to the
+//!   initial error *vector* so that a run starting on the reference in $x_1$
+//!   but not in $x_2$ (the tracking scenario) still has a band.
+//! * **IAE** $= \int_0^{t_K} |e|\,dt$ and **ISE** $= \int_0^{t_K} e^2\,dt$,
+//!   trapezoidal rule over the rows.
+//! * **max |u|** $= \max_k |u(t_k)|$, and the range $[\min u, \max u]$.
+//! * **total variation of u** (chattering index)
+//!   $\mathrm{TV}(u) = \sum_{k \ge 1} |u(t_k) - u(t_{k-1})|$.
+//! * **RMS d̃ for t > 5 s**
+//!   $= \big(\frac{1}{\#\{k: t_k > 5\}} \sum_{t_k > 5} \tilde d(t_k)^2\big)^{1/2}$,
+//!   and $\max_{t_k \ge 5} |\tilde d|$ (undefined without observer).
+//! * **final |e|** $= |e(t_K)|$.
+
+use dobc_scenarios::RowSink;
+use serde::Serialize;
+
+/// Start of the "after the transient" window for the d̃ and d statistics (s).
+pub const LATE_T: f64 = 5.0;
+
+/// Start of the window for the late tracking error (s).
+pub const STEADY_T: f64 = 10.0;
+
+/// The metrics of one run (see the module documentation for definitions).
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Metrics {
+    /// Rows seen.
+    pub rows: usize,
+    /// Time of the last row (s).
+    pub t_final: f64,
+    /// ‖x(0) − x_d(0)‖₂.
+    pub initial_error_norm: f64,
+    /// 2 % settling time of ‖x − x_d‖₂ (s).
+    pub settling_time: Option<f64>,
+    /// ∫|e| dt, e = x1 − x1d.
+    pub iae: f64,
+    /// ∫e² dt.
+    pub ise: f64,
+    /// max |u|.
+    pub max_abs_u: f64,
+    /// min u.
+    pub min_u: f64,
+    /// max u.
+    pub max_u: f64,
+    /// Σ|Δu| over the rows: the chattering index.
+    pub total_variation_u: f64,
+    /// RMS of d̃ = d − d̂ over the rows with t > 5 s (no observer: `None`).
+    pub rms_d_tilde_late: Option<f64>,
+    /// max |d̃| over the rows with t ≥ 5 s.
+    pub max_abs_d_tilde_late: Option<f64>,
+    /// |d̃(0)|.
+    pub initial_abs_d_tilde: Option<f64>,
+    /// RMS of d over the rows with t > 5 s.
+    pub rms_d_late: f64,
+    /// max |d| over the rows with t > 5 s.
+    pub max_abs_d_late: f64,
+    /// max |e| over the rows with t ≥ 10 s.
+    pub max_abs_e_steady: Option<f64>,
+    /// |e| at the last row.
+    pub final_abs_e: f64,
+    /// [min, max] of each state x1, x2, … over the run.
+    pub state_ranges: Vec<[f64; 2]>,
+}
+
+/// Column positions of the SPEC §8 record.
+#[derive(Debug, Clone, Default)]
+struct Columns {
+    t: usize,
+    x: Vec<usize>,
+    x_ref: Vec<usize>,
+    u: usize,
+    d: usize,
+    d_hat: usize,
+}
+
+/// A [`RowSink`] that accumulates [`Metrics`] row by row, keeping O(1)
+/// state (nothing per row).
+#[derive(Debug, Clone, Default)]
+pub struct MetricsSink {
+    cols: Option<Columns>,
+    m: Metrics,
+    band: f64,
+    settle_candidate: Option<f64>,
+    prev: Option<(f64, f64, f64)>,
+    d_tilde_sq: f64,
+    d_sq: f64,
+    late_rows: usize,
+}
+
+fn find(names: &[String], name: &str) -> std::io::Result<usize> {
+    names.iter().position(|n| n == name).ok_or_else(|| {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("record has no column `{name}`"),
+        )
+    })
+}
+
+impl MetricsSink {
+    /// An empty accumulator.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The metrics of the rows seen so far.
+    pub fn metrics(&self) -> Metrics {
+        let mut m = self.m.clone();
+        if self.late_rows > 0 {
+            let n = self.late_rows as f64;
+            m.rms_d_late = (self.d_sq / n).sqrt();
+            if m.rms_d_tilde_late.is_some() {
+                m.rms_d_tilde_late = Some((self.d_tilde_sq / n).sqrt());
+            }
+        }
+        m.settling_time = self.settle_candidate;
+        m
+    }
+}
+
+impl RowSink for MetricsSink {
+    fn columns(&mut self, names: &[String]) -> std::io::Result<()> {
+        let n = names.iter().filter(|c| is_state(c)).count();
+        let x = (1..=n)
+            .map(|i| find(names, &format!("x{i}")))
+            .collect::<Result<Vec<_>, _>>()?;
+        let x_ref = (1..=n)
+            .map(|i| find(names, &format!("x{i}_ref")))
+            .collect::<Result<Vec<_>, _>>()?;
+        self.cols = Some(Columns {
+            t: find(names, "t")?,
+            x,
+            x_ref,
+            u: find(names, "u")?,
+            d: find(names, "d")?,
+            d_hat: find(names, "d_hat")?,
+        });
+        self.m = Metrics {
+            state_ranges: vec![[f64::INFINITY, f64::NEG_INFINITY]; n],
+            min_u: f64::INFINITY,
+            max_u: f64::NEG_INFINITY,
+            ..Metrics::default()
+        };
+        Ok(())
+    }
+
+    fn row(&mut self, v: &[Option<f64>]) -> std::io::Result<()> {
+        let Some(c) = &self.cols else {
+            return Err(std::io::Error::other("row before columns"));
+        };
+        let get = |i: usize| v.get(i).copied().flatten().unwrap_or(f64::NAN);
+        let t = get(c.t);
+        let u = get(c.u);
+        let d = get(c.d);
+        let d_hat = v.get(c.d_hat).copied().flatten();
+        let e = get(c.x[0]) - get(c.x_ref[0]);
+        let e_norm =
+            c.x.iter()
+                .zip(&c.x_ref)
+                .map(|(&i, &j)| (get(i) - get(j)).powi(2))
+                .sum::<f64>()
+                .sqrt();
+        let m = &mut self.m;
+        if m.rows == 0 {
+            m.initial_error_norm = e_norm;
+            self.band = 0.02 * e_norm;
+            m.initial_abs_d_tilde = d_hat.map(|dh| (d - dh).abs());
+            m.rms_d_tilde_late = d_hat.map(|_| 0.0);
+        }
+        m.rows += 1;
+        m.t_final = t;
+        for (r, &i) in m.state_ranges.iter_mut().zip(&c.x) {
+            r[0] = r[0].min(get(i));
+            r[1] = r[1].max(get(i));
+        }
+        // Settling: the first row of the final stretch inside the band.
+        if e_norm <= self.band && self.band > 0.0 {
+            self.settle_candidate.get_or_insert(t);
+        } else {
+            self.settle_candidate = None;
+        }
+        if let Some((t0, e0, u0)) = self.prev {
+            let h = t - t0;
+            m.iae += 0.5 * h * (e0.abs() + e.abs());
+            m.ise += 0.5 * h * (e0 * e0 + e * e);
+            m.total_variation_u += (u - u0).abs();
+        }
+        self.prev = Some((t, e, u));
+        m.max_abs_u = m.max_abs_u.max(u.abs());
+        m.min_u = m.min_u.min(u);
+        m.max_u = m.max_u.max(u);
+        m.final_abs_e = e.abs();
+        if t >= STEADY_T {
+            m.max_abs_e_steady = Some(m.max_abs_e_steady.unwrap_or(0.0).max(e.abs()));
+        }
+        if t >= LATE_T
+            && let Some(dh) = d_hat
+        {
+            let dt = (d - dh).abs();
+            m.max_abs_d_tilde_late = Some(m.max_abs_d_tilde_late.unwrap_or(0.0).max(dt));
+        }
+        if t > LATE_T {
+            self.late_rows += 1;
+            self.d_sq += d * d;
+            m.max_abs_d_late = m.max_abs_d_late.max(d.abs());
+            if let Some(dh) = d_hat {
+                self.d_tilde_sq += (d - dh).powi(2);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// `x1`, `x2`, … (not `x1_ref`).
+fn is_state(name: &str) -> bool {
+    name.strip_prefix('x')
+        .is_some_and(|rest| !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()))
+}
