@@ -11,6 +11,10 @@ use dobc_core::{
 /// u = −(cᵀg1)⁻¹ [ cᵀf − cᵀẋ_d + cᵀg2 d̂ + η s(σ) + κ |cᵀg2|² σ / λ(x) ]      (14)
 /// ```
 ///
+/// $$u = -\big(c^\top g_1(x)\big)^{-1} \Big[ c^\top f(x) - c^\top \dot x_d + c^\top g_2(x) \hat d + \eta s(\sigma) + \kappa \frac{|c^\top g_2(x)|^2}{\lambda(x)} \sigma \Big] \qquad (14)$$
+///
+/// $$V = \tfrac12 \sigma^2 + \tfrac12 \tilde d^2, \qquad \dot V \le -\eta \sigma s(\sigma) \quad (\kappa \ge \tfrac14)$$
+///
 /// σ = cᵀ(x − x_d) (eq. 2), s = sign or sat(σ/φ) (eq. 40), d̂ and λ from the
 /// observer. Without an observer (estimate `None`) d̂ = 0 and the κ term is
 /// dropped. With V = ½σ² + ½d̃² and κ ≥ 1/4, V̇ ≤ −η σ s(σ) (eq. 19, SPEC §4).

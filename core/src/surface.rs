@@ -16,6 +16,8 @@ pub trait SlidingSurface<T: Scalar, const N: usize> {
 
 /// The linear surface σ = cᵀē of eq. (2), with c checked at construction:
 /// every cᵢ finite and > 0, and `c_n s^(n−1) + … + c1` Hurwitz (Routh table).
+///
+/// $$\sigma = c^\top \bar e, \qquad \bar e = x - x_d, \qquad c_n s^{n-1} + \dots + c_2 s + c_1 \text{ Hurwitz}$$
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LinearSurface<T: Scalar, const N: usize> {
     c: SVector<T, N>,

@@ -32,6 +32,8 @@ impl<T: Scalar> SwitchingLaw<T> for Sign {
 }
 
 /// s(σ) = sat(σ/φ) (eq. 40): σ/φ inside the layer |σ| ≤ φ, sign(σ) outside.
+///
+/// $$\operatorname{sat}(\sigma/\phi) = \begin{cases} \sigma/\phi, & |\sigma| \le \phi \\\\ \operatorname{sign}(\sigma), & |\sigma| > \phi \end{cases} \qquad (40)$$
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Saturation<T> {
     phi: T,

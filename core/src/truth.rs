@@ -70,6 +70,8 @@ pub trait TruePlant<T: Scalar, const N: usize> {
 
 /// The truth built from composable pieces: nominal model `P`, modelling
 /// error `Df`, input uncertainty `Du`, disturbance `D` (eq. 20).
+///
+/// $$\dot x = f(x) + \Delta f(x) + g_1(x) \big(u + \Delta u(x, t)\big) + g_2(x) d(t, x) \qquad (1), (20)$$
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Truth<P, D, Df = NoModelError, Du = NoInputUncertainty> {
     /// The nominal model (f, g1, g2).

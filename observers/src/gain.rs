@@ -17,6 +17,8 @@ pub trait ObserverGain<T: Scalar, const N: usize> {
 
 /// p(x) = lᵀx, l constant: Example 1 uses l = [0, 1] (p = x2, λ = 1),
 /// Example 2 l = [0, 10] (p = 10 x2, λ = 10; SPEC §7).
+///
+/// $$p(x) = l^\top x, \qquad l(x) = \frac{\partial p}{\partial x} = l^\top, \qquad \lambda = l^\top g_2$$
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LinearGain<T: Scalar, const N: usize> {
     l: SVector<T, N>,

@@ -11,6 +11,10 @@ use dobc_core::{AffineTerms, DisturbanceObserver, Estimate, EvalError, Scalar, t
 /// d̂ = z + p(x)                                                  (12)
 /// ```
 ///
+/// $$\dot z = -l(x) g_2(x) z - l(x) \big( g_2(x) p(x) + f(x) + g_1(x) u \big), \qquad \hat d = z + p(x), \qquad l(x) = \frac{\partial p}{\partial x}$$
+///
+/// $$\dot{\tilde d} = -\lambda(x) \tilde d, \qquad \lambda(x) = l(x) g_2(x) > 0 \qquad (13)$$
+///
 /// with l(x) = ∂p/∂x (eq. 10). For a constant d the error d̃ = d − d̂ obeys
 /// d̃̇ = −λ(x) d̃, λ(x) = l(x) g2(x) (eq. 13). The observer uses the nominal
 /// f, g1, g2 and the commanded u. Its state is z; it starts at

@@ -34,6 +34,8 @@ impl<T: Scalar> GyroParameters<T> {
 /// g1 = g2 = [ 0, 1 ]
 /// ```
 ///
+/// $$\dot x_2 = -\alpha^2 \frac{(1 - \cos x_1)^2}{\sin^3 x_1} - c_1 x_2 - c_2 x_2^3 + u \qquad \text{(41, nominal part)}$$
+///
 /// `(1 − cos x)² / sin³x` is evaluated in the half-angle form
 /// `½ tan(x/2) / cos²(x/2)`, finite (zero) at x1 = 0 and singular only at
 /// x1 = ±π. The paper's β sin x1 is *not* here: it is the modelling error Δf

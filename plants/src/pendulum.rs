@@ -38,6 +38,8 @@ impl<T: Scalar> PendulumParameters<T> {
 /// g2  = [ 0, 1 ]
 /// ```
 ///
+///
+/// $$\mathrm{den} = l \Big(\frac43 - \frac{m \cos^2 x_1}{m_c + m}\Big), \quad f = \begin{bmatrix} x_2 \\\\ \dfrac{g \sin x_1 - m l x_2^2 \cos x_1 \sin x_1 / (m_c + m)}{\mathrm{den}} \end{bmatrix}, \quad g_1 = \begin{bmatrix} 0 \\\\ \dfrac{\cos x_1 / (m_c + m)}{\mathrm{den}} \end{bmatrix}, \quad g_2 = \begin{bmatrix} 0 \\\\ 1 \end{bmatrix} \qquad (39)$$
 /// g1 vanishes at |x1| = π/2: there the input has no authority.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct InvertedPendulum<T> {

@@ -5,20 +5,21 @@
 //! over the recorded rows $t_0 = 0 < t_1 < \dots < t_K$ (every integration
 //! step, so "full resolution"):
 //!
-//! * **settling time** (2 % band): with $\beta = 0.02\,\lVert\bar e(0)\rVert_2$,
-//!   $$T_s = \min\{\, t_k : \lVert \bar e(t_j) \rVert_2 \le \beta \text{ for every } j \ge k \,\}.$$
+//! * **settling time** (2 % band): with $\beta = 0.02 \lVert\bar e(0)\rVert_2$,
+//!   $$T_s = \min \lbrace t_k : \lVert \bar e(t_j) \rVert_2 \le \beta \text{ for every } j \ge k \rbrace .$$
 //!   It is undefined (`None`) when the last row lies outside the band, when
 //!   $\bar e(0) = 0$, or when the run failed. The band is relative to the
 //!   initial error *vector* so that a run starting on the reference in $x_1$
 //!   but not in $x_2$ (the tracking scenario) still has a band.
-//! * **IAE** $= \int_0^{t_K} |e|\,dt$ and **ISE** $= \int_0^{t_K} e^2\,dt$,
+//! * **IAE** $= \int_0^{t_K} |e| dt$ and **ISE** $= \int_0^{t_K} e^2 dt$,
 //!   trapezoidal rule over the rows.
 //! * **max |u|** $= \max_k |u(t_k)|$, and the range $[\min u, \max u]$.
 //! * **total variation of u** (chattering index)
 //!   $\mathrm{TV}(u) = \sum_{k \ge 1} |u(t_k) - u(t_{k-1})|$.
 //! * **RMS d̃ for t > 5 s**
-//!   $= \big(\frac{1}{\#\{k: t_k > 5\}} \sum_{t_k > 5} \tilde d(t_k)^2\big)^{1/2}$,
-//!   and $\max_{t_k \ge 5} |\tilde d|$ (undefined without observer).
+//!   $= \big(\frac{1}{K_5} \sum_{t_k > 5} \tilde d(t_k)^2\big)^{1/2}$,
+//!   with $K_5$ the number of rows with $t_k > 5$, and $\max_{t_k \ge 5} |\tilde d|$
+//!   (undefined without observer).
 //! * **final |e|** $= |e(t_K)|$.
 
 use dobc_scenarios::RowSink;
