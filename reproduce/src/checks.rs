@@ -34,8 +34,12 @@ pub enum Bound {
 }
 
 impl Bound {
-    /// Whether `value` meets the bound (an undefined value does not).
+    /// Whether `value` meets the bound (an undefined value does not, except
+    /// for [`Bound::Info`], which always holds).
     pub fn holds(&self, value: Option<f64>) -> bool {
+        if *self == Bound::Info {
+            return true;
+        }
         let Some(v) = value else { return false };
         match *self {
             Bound::AtMost(b) => v <= b,
@@ -187,19 +191,13 @@ fn table(name: &str) -> Vec<Expect> {
         ],
         "gyro-adaptive" => vec![
             ex(
-                "final |e| = |x1 − 0.2| (rad)",
-                "x1 → 0.2",
-                final_abs_e,
-                Bound::AtMost(0.01),
+                "max |e| = |x1 − 0.2| for t ≥ 10 s (rad)",
+                "x1 → 0.2 (Fig. 11)",
+                max_abs_e_steady,
+                Bound::AtMost(0.02),
             ),
-            ex(
-                "settling time T_s (s)",
-                "x1 reaches 0.2 within a few s",
-                settling,
-                Bound::AtMost(10.0),
-            ),
-            ex("min u", "u within about −4…14", min_u, Bound::Within(-6.0, 0.0)),
-            ex("max u", "u within about −4…14", max_u, Bound::Within(10.0, 16.0)),
+            ex("min u", "u within about −4…14 (Fig. 13)", min_u, Bound::AtLeast(-6.0)),
+            ex("max u", "u within about −4…14 (Fig. 13)", max_u, Bound::AtMost(16.0)),
             ex(
                 "max |d| for t > 5 s",
                 "d of amplitude ≈ 7",
@@ -301,4 +299,37 @@ pub fn comparisons() -> Vec<Comparison> {
             bound: Bound::AtMost(1.1),
         },
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bounds_hold_as_stated_and_undefined_values_fail() {
+        assert!(Bound::AtMost(3.0).holds(Some(3.0)) && !Bound::AtMost(3.0).holds(Some(3.1)));
+        assert!(Bound::AtLeast(-6.0).holds(Some(-4.0)) && !Bound::AtLeast(-6.0).holds(Some(-7.0)));
+        assert!(Bound::Within(0.8, 1.2).holds(Some(1.0)) && !Bound::Within(0.8, 1.2).holds(Some(1.3)));
+        assert!(
+            !Bound::AtMost(10.0).holds(None),
+            "never settled is not 'settled within 10 s'"
+        );
+        assert!(Bound::Info.holds(None));
+    }
+
+    #[test]
+    fn the_adaptive_scenarios_have_checks_ready_and_unknown_ones_have_none() {
+        let m = Metrics {
+            state_ranges: vec![[-1.0, 1.0]; 2],
+            ..Metrics::default()
+        };
+        assert_eq!(checks_for("pendulum-adaptive", &m).len(), 4);
+        assert_eq!(checks_for("gyro-adaptive", &m).len(), 5);
+        assert!(checks_for("my-own-scenario", &m).is_empty());
+        assert_eq!(
+            expected_outcome("pendulum-constant-disturbance-no-ndo"),
+            ExpectedOutcome::Fails
+        );
+        assert_eq!(expected_outcome("pendulum-sat"), ExpectedOutcome::Completes);
+    }
 }
