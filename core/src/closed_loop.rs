@@ -52,6 +52,16 @@ impl<T: Scalar, const N: usize, O: OdeState<T>, C: OdeState<T>> OdeState<T> for 
         self.observer.for_each_component(f);
         self.controller.for_each_component(f);
     }
+    fn component_mut(&mut self, index: usize) -> Option<&mut T> {
+        let o = self.observer.dim();
+        if index < N {
+            self.x.component_mut(index)
+        } else if index < N + o {
+            self.observer.component_mut(index - N)
+        } else {
+            self.controller.component_mut(index - N - o)
+        }
+    }
 }
 
 /// The signals of the closed loop at one (t, state): what SPEC §8 records.

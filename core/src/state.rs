@@ -33,6 +33,15 @@ pub trait OdeState<T: Scalar>: Clone {
     /// Visits the components in a fixed order (plant state first in the
     /// closed loop), for flat views such as Lyapunov gradients or records.
     fn for_each_component(&self, f: &mut dyn FnMut(T));
+
+    /// Mutable access to the component `index` (in the order of
+    /// [`OdeState::for_each_component`]), for tools that perturb one
+    /// component at a time (gradients, tangent vectors in dobc-validation).
+    /// `None` when `index` is out of range, or when the type does not
+    /// provide it (the default).
+    fn component_mut(&mut self, _index: usize) -> Option<&mut T> {
+        None
+    }
 }
 
 /// A copy of `y` advanced by `a * k` (a helper for integrator stages).
@@ -82,6 +91,11 @@ impl<T: Scalar, const R: usize, const C: usize> OdeState<T> for SMatrix<T, R, C>
         for v in self.iter() {
             f(*v);
         }
+    }
+
+    #[inline]
+    fn component_mut(&mut self, index: usize) -> Option<&mut T> {
+        self.as_mut_slice().get_mut(index)
     }
 }
 
@@ -137,6 +151,18 @@ macro_rules! tuple_state {
             fn for_each_component(&self, f: &mut dyn FnMut(T)) {
                 $(self.$idx.for_each_component(f);)+
             }
+            fn component_mut(&mut self, index: usize) -> Option<&mut T> {
+                let mut i = index;
+                $(
+                    let d = self.$idx.dim();
+                    if i < d {
+                        return self.$idx.component_mut(i);
+                    }
+                    i -= d;
+                )+
+                let _ = i;
+                None
+            }
         }
     };
 }
@@ -162,6 +188,9 @@ mod tests {
         let mut flat = Vec::new();
         s.for_each_component(&mut |v| flat.push(v));
         assert_eq!(flat, vec![1.5, 2.5, 1.0, 0.0, 1.0]);
+        *s.component_mut(3).unwrap() = 7.0;
+        assert_eq!(s.1, Vector3::new(1.0, 7.0, 1.0));
+        assert!(s.component_mut(5).is_none());
     }
 
     #[test]
