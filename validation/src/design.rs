@@ -1,0 +1,361 @@
+//! Design checks with errors that say what failed and where (SPEC §2, §5, §9):
+//! the surface polynomial Hurwitz (Routh table, cross-checked against the
+//! eigenvalues of its companion matrix computed with faer), Γ and Λ
+//! symmetric positive definite, and λ(x) > 0 and |cᵀg1(x)| ≥ a margin over a
+//! sampled region.
+
+use crate::strategies::Region;
+use dobc_core::nalgebra::SVector;
+use dobc_core::{AffineTerms, DisturbanceObserver, EvalError, HurwitzError, Plant, routh_hurwitz};
+use faer::Mat;
+use thiserror::Error;
+
+/// A failed design check.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum DesignError {
+    /// The polynomial is not Hurwitz; both methods agree.
+    #[error(
+        "`{name}` is not Hurwitz: {routh}; companion-matrix eigenvalues have max real part {max_real:e} at {root:?}"
+    )]
+    NotHurwitz {
+        /// What was checked (`c`).
+        name: String,
+        /// The Routh table's verdict.
+        routh: HurwitzError,
+        /// The largest real part of the roots.
+        max_real: f64,
+        /// That root (re, im).
+        root: (f64, f64),
+    },
+    /// The Routh table and the eigenvalues disagree (a root within rounding
+    /// of the imaginary axis, or a bug).
+    #[error(
+        "`{name}`: the Routh table says {routh_says}, the companion-matrix eigenvalues say max real part {max_real:e}"
+    )]
+    MethodsDisagree {
+        /// What was checked.
+        name: String,
+        /// "Hurwitz" or the Routh error.
+        routh_says: String,
+        /// The largest real part of the eigenvalues.
+        max_real: f64,
+    },
+    /// The eigenvalue solver failed.
+    #[error("eigenvalues of `{name}` could not be computed: {reason}")]
+    Eigenvalues {
+        /// What was checked.
+        name: String,
+        /// The solver's message.
+        reason: String,
+    },
+    /// A matrix that must be symmetric is not.
+    #[error("`{name}` is not symmetric: entry ({i}, {j}) = {a_ij:e} but ({j}, {i}) = {a_ji:e}")]
+    NotSymmetric {
+        /// The matrix (Γ, Λ).
+        name: String,
+        /// Row.
+        i: usize,
+        /// Column.
+        j: usize,
+        /// a_ij.
+        a_ij: f64,
+        /// a_ji.
+        a_ji: f64,
+    },
+    /// A symmetric matrix that must be positive definite is not.
+    #[error("`{name}` is not positive definite: smallest eigenvalue {min_eigenvalue:e}")]
+    NotPositiveDefinite {
+        /// The matrix.
+        name: String,
+        /// Its smallest eigenvalue.
+        min_eigenvalue: f64,
+    },
+    /// λ(x) ≤ 0 somewhere in the region (eq. 13).
+    #[error(
+        "observer gain lambda(x) = {lambda:e} <= 0 at x = {x:?} ({failing} of {sampled} sampled points fail; this is the one nearest the region's centre)"
+    )]
+    ObserverGain {
+        /// The failing point nearest the centre.
+        x: Vec<f64>,
+        /// λ there.
+        lambda: f64,
+        /// Failing sample points.
+        failing: usize,
+        /// Sampled points.
+        sampled: usize,
+    },
+    /// |cᵀg1(x)| < margin somewhere in the region (SPEC §2).
+    #[error(
+        "control authority |c^T g1(x)| = {gain:e} < margin {margin:e} at x = {x:?} ({failing} of {sampled} sampled points fail; this is the one nearest the region's centre; the smallest is {worst:e} at {worst_x:?})"
+    )]
+    Authority {
+        /// The failing point nearest the centre.
+        x: Vec<f64>,
+        /// |cᵀg1| there.
+        gain: f64,
+        /// The margin.
+        margin: f64,
+        /// Failing sample points.
+        failing: usize,
+        /// Sampled points.
+        sampled: usize,
+        /// The smallest |cᵀg1| seen.
+        worst: f64,
+        /// Where.
+        worst_x: Vec<f64>,
+    },
+    /// The model could not be evaluated at a sample point.
+    #[error("the model cannot be evaluated at x = {x:?}: {reason}")]
+    Model {
+        /// The point.
+        x: Vec<f64>,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// The roots of the polynomial `a[0] s^m + … + a[m]` (descending powers,
+/// `a[0] ≠ 0`) as eigenvalues of its companion matrix, computed with faer.
+pub fn polynomial_roots(name: &str, a: &[f64]) -> Result<Vec<(f64, f64)>, DesignError> {
+    let m = a.len().saturating_sub(1);
+    if m == 0 {
+        return Ok(Vec::new());
+    }
+    let lead = a[0];
+    if lead == 0.0 || !lead.is_finite() {
+        return Err(DesignError::Eigenvalues {
+            name: name.into(),
+            reason: format!("leading coefficient {lead} must be finite and non-zero"),
+        });
+    }
+    // Companion matrix: first row −a[1..]/a[0], ones on the subdiagonal.
+    let companion = Mat::<f64>::from_fn(m, m, |i, j| {
+        if i == 0 {
+            -a[j + 1] / lead
+        } else if i == j + 1 {
+            1.0
+        } else {
+            0.0
+        }
+    });
+    let eig = companion.eigenvalues().map_err(|e| DesignError::Eigenvalues {
+        name: name.into(),
+        reason: format!("{e:?}"),
+    })?;
+    Ok(eig.into_iter().map(|z| (z.re, z.im)).collect())
+}
+
+/// What a passed Hurwitz check found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HurwitzReport {
+    /// The roots (re, im) of c_n s^(n−1) + … + c1.
+    pub roots: Vec<(f64, f64)>,
+    /// The largest real part (< 0).
+    pub max_real: f64,
+}
+
+/// Checks that the surface `c` (eq. 2) gives a Hurwitz polynomial
+/// c_n s^(n−1) + … + c1, by the Routh table ([`routh_hurwitz`], exact for small
+/// n) and, as a cross-check, by the eigenvalues of the companion matrix.
+///
+/// `rel_gap` is how far from the imaginary axis (relative to the largest
+/// root modulus) a root must be for the eigenvalue verdict to count: roots
+/// within it are too close to call, and a disagreement there is not reported.
+pub fn check_hurwitz(c: &[f64], rel_gap: f64) -> Result<HurwitzReport, DesignError> {
+    let descending: Vec<f64> = c.iter().rev().copied().collect();
+    let routh = routh_hurwitz(&descending);
+    if let Err(e @ HurwitzError::BadCoefficient { .. }) = &routh {
+        return Err(DesignError::NotHurwitz {
+            name: "c".into(),
+            routh: e.clone(),
+            max_real: f64::NAN,
+            root: (f64::NAN, f64::NAN),
+        });
+    }
+    let roots = polynomial_roots("c", &descending)?;
+    let (max_real, root) = roots
+        .iter()
+        .fold((f64::NEG_INFINITY, (f64::NAN, f64::NAN)), |(m, r), &z| {
+            if z.0 > m { (z.0, z) } else { (m, r) }
+        });
+    let modulus = roots.iter().map(|z| z.0.hypot(z.1)).fold(0.0f64, f64::max);
+    let clear = max_real.abs() > rel_gap * modulus.max(f64::MIN_POSITIVE);
+    match routh {
+        Ok(()) if roots.is_empty() || max_real < 0.0 => Ok(HurwitzReport { roots, max_real }),
+        Err(e) if max_real >= 0.0 || !clear => Err(DesignError::NotHurwitz {
+            name: "c".into(),
+            routh: e,
+            max_real,
+            root,
+        }),
+        Ok(()) if !clear => Ok(HurwitzReport { roots, max_real }),
+        other => Err(DesignError::MethodsDisagree {
+            name: "c".into(),
+            routh_says: match other {
+                Ok(()) => "Hurwitz".into(),
+                Err(e) => e.to_string(),
+            },
+            max_real,
+        }),
+    }
+}
+
+/// Checks that `m` is symmetric (to `rel_tol` of its largest entry) and
+/// positive definite (smallest eigenvalue > 0, computed with faer); returns
+/// the smallest eigenvalue. For Γ (eq. 26) and Λ (eq. 28).
+pub fn check_spd<const M: usize>(
+    name: &str,
+    m: &dobc_core::nalgebra::SMatrix<f64, M, M>,
+    rel_tol: f64,
+) -> Result<f64, DesignError> {
+    let scale = m.amax();
+    for i in 0..M {
+        for j in 0..i {
+            if (m[(i, j)] - m[(j, i)]).abs() > rel_tol * scale || !m[(i, j)].is_finite() {
+                return Err(DesignError::NotSymmetric {
+                    name: name.into(),
+                    i,
+                    j,
+                    a_ij: m[(i, j)],
+                    a_ji: m[(j, i)],
+                });
+            }
+        }
+    }
+    let a = Mat::<f64>::from_fn(M, M, |i, j| 0.5 * (m[(i, j)] + m[(j, i)]));
+    let eig = a
+        .self_adjoint_eigenvalues(faer::Side::Lower)
+        .map_err(|e| DesignError::Eigenvalues {
+            name: name.into(),
+            reason: format!("{e:?}"),
+        })?;
+    let min = eig.iter().copied().fold(f64::INFINITY, f64::min);
+    if min.is_nan() || min <= 0.0 {
+        return Err(DesignError::NotPositiveDefinite {
+            name: name.into(),
+            min_eigenvalue: min,
+        });
+    }
+    Ok(min)
+}
+
+/// What a passed region check found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RegionReport<const N: usize> {
+    /// Grid points sampled.
+    pub sampled: usize,
+    /// The smallest λ(x) and where (None without observer).
+    pub min_lambda: Option<(f64, SVector<f64, N>)>,
+    /// The smallest |cᵀg1(x)| and where.
+    pub min_authority: (f64, SVector<f64, N>),
+}
+
+/// Samples the plant-state box of `region` on a grid of `per_axis` points per
+/// axis (ends included) and checks λ(x) > 0 (eq. 13, through the observer's
+/// own estimate) and |cᵀg1(x)| ≥ `margin` (SPEC §2). A failure names the
+/// failing point nearest the region's centre: for the pendulum, the first
+/// points where |x1| approaches π/2.
+pub fn check_region<P, O, const N: usize>(
+    plant: &P,
+    observer: &O,
+    c: &SVector<f64, N>,
+    region: &Region<N>,
+    per_axis: usize,
+    margin: f64,
+) -> Result<RegionReport<N>, DesignError>
+where
+    P: Plant<f64, N>,
+    O: DisturbanceObserver<f64, N>,
+{
+    let per_axis = per_axis.max(2);
+    let sampled = per_axis.pow(N as u32);
+    let centre = region.centre();
+    let span = region.upper - region.lower;
+    let mut min_lambda: Option<(f64, SVector<f64, N>)> = None;
+    let mut min_authority: Option<(f64, SVector<f64, N>)> = None;
+    // Failing points nearest the centre (distance scaled by the box).
+    let mut lambda_fail: Option<(f64, f64, SVector<f64, N>)> = None;
+    let mut authority_fail: Option<(f64, f64, SVector<f64, N>)> = None;
+    let (mut n_lambda, mut n_authority) = (0usize, 0usize);
+    for k in 0..sampled {
+        let mut idx = k;
+        let x = SVector::<f64, N>::from_fn(|i, _| {
+            let j = idx % per_axis;
+            idx /= per_axis;
+            region.lower[i] + span[i] * j as f64 / (per_axis - 1) as f64
+        });
+        let dist = (0..N)
+            .map(|i| {
+                if span[i] > 0.0 {
+                    ((x[i] - centre[i]) / span[i]).powi(2)
+                } else {
+                    0.0
+                }
+            })
+            .sum::<f64>();
+        let terms: AffineTerms<f64, N> = plant.terms(&x);
+        if !terms.is_finite() {
+            return Err(DesignError::Model {
+                x: x.iter().copied().collect(),
+                reason: "f, g1 or g2 is not finite".into(),
+            });
+        }
+        let z = observer.initial_state(&x, 0.0);
+        let lambda = match observer.estimate(0.0, &x, &terms, &z) {
+            Ok(e) => e.map(|e| e.lambda),
+            Err(EvalError::ObserverGainNotPositive { lambda, .. }) => Some(lambda),
+            Err(e) => {
+                return Err(DesignError::Model {
+                    x: x.iter().copied().collect(),
+                    reason: e.to_string(),
+                });
+            }
+        };
+        if let Some(l) = lambda {
+            if min_lambda.as_ref().is_none_or(|(m, _)| l < *m) {
+                min_lambda = Some((l, x));
+            }
+            if l.is_nan() || l <= 0.0 {
+                n_lambda += 1;
+                if lambda_fail.as_ref().is_none_or(|(d, _, _)| dist < *d) {
+                    lambda_fail = Some((dist, l, x));
+                }
+            }
+        }
+        let gain = c.dot(&terms.g1).abs();
+        if min_authority.as_ref().is_none_or(|(m, _)| gain < *m) {
+            min_authority = Some((gain, x));
+        }
+        if gain.is_nan() || gain < margin {
+            n_authority += 1;
+            if authority_fail.as_ref().is_none_or(|(d, _, _)| dist < *d) {
+                authority_fail = Some((dist, gain, x));
+            }
+        }
+    }
+    if let Some((_, lambda, x)) = lambda_fail {
+        return Err(DesignError::ObserverGain {
+            x: x.iter().copied().collect(),
+            lambda,
+            failing: n_lambda,
+            sampled,
+        });
+    }
+    let (worst, worst_x) = min_authority.unwrap_or((f64::NAN, centre));
+    if let Some((_, gain, x)) = authority_fail {
+        return Err(DesignError::Authority {
+            x: x.iter().copied().collect(),
+            gain,
+            margin,
+            failing: n_authority,
+            sampled,
+            worst,
+            worst_x: worst_x.iter().copied().collect(),
+        });
+    }
+    Ok(RegionReport {
+        sampled,
+        min_lambda,
+        min_authority: (worst, worst_x),
+    })
+}

@@ -1,0 +1,66 @@
+//! # dobc-validation
+//!
+//! Numerical checks of stability claims that can fail (SPEC §9). A *claim*
+//! is a Lyapunov function V over the closed-loop state with the bound its
+//! theorem states for V̇ ([`LyapunovFunction`]); Theorem 1's
+//! V = ½σ² + ½d̃² with V̇ ≤ −η σ s(σ) (eqs. 18–19), and its input-to-state
+//! form for time-varying d, are provided ([`Theorem1`]).
+//!
+//! - **Pointwise** ([`check_state`], [`check_point`]): the closed loop is
+//!   instantiated on [`Dual64`] and V̇ = d/dε V(t + ε, s + εF(s)) is exact to
+//!   rounding, compared with B at relative tolerance [`DEFAULT_RTOL`].
+//!   [`find_counterexample`] searches a region with proptest and returns a
+//!   shrunk [`Counterexample`].
+//! - **Along trajectories** ([`check_trajectory`]): V at the RK4 steps may
+//!   rise by no more than the integrator's own local error explains
+//!   (Richardson estimate), plus the O(h²) chattering allowance for sign
+//!   switching, whose band on σ = 0 is bounded by h · max|σ̇|.
+//! - **Strategies** ([`strategies`]): closed-loop points, gains inside (and
+//!   outside) Theorem 1, Hurwitz surfaces, switching laws and pendulums with
+//!   random physical parameters, for downstream `proptest!` blocks.
+//! - **Design checks** ([`design`]): c Hurwitz by the Routh table
+//!   cross-checked against faer's companion-matrix eigenvalues; Γ, Λ
+//!   symmetric positive definite; λ(x) > 0 and |cᵀg1(x)| ≥ margin over a
+//!   sampled region, reporting where they fail.
+//! - **Chaos** ([`chaos`]): the largest Lyapunov exponent by Benettin
+//!   renormalisation, the tangent carried in the dual parts.
+//! - **Scenarios** ([`verify_scenario`]): what `dobc verify NAME` prints.
+//!
+//! Theorem 2 (eq. 29) plugs in by implementing [`LyapunovFunction`] over a
+//! loop state with the adaptive estimates; see [`claim`] for the extension
+//! point. No Theorem 2 result is claimed by this crate yet.
+
+pub mod chaos;
+pub mod claim;
+pub mod design;
+mod pointwise;
+mod search;
+pub mod strategies;
+mod trajectory;
+mod verify;
+
+pub use claim::{Bound, ClaimError, DisturbanceClass, Jet, LyapunovFunction, PointSignals, Theorem1};
+pub use num_dual::Dual64;
+pub use pointwise::{
+    DEFAULT_RTOL, LoopPoint, PointError, PointReport, Violation, check_point, check_state, evaluate_with_rate,
+    require_real, state_at,
+};
+pub use search::{
+    Counterexample, Failure, SearchFailed, SearchPassed, ci_config, deterministic_config, find_counterexample,
+    point_failure,
+};
+pub use strategies::Region;
+pub use trajectory::{Chattering, Rise, TrajectoryReport, TrajectorySettings, WorstMargin, check_trajectory};
+pub use verify::{VerifyError, VerifyOptions, VerifyReport, verify_scenario};
+
+/// Everything a downstream `proptest!` block needs.
+pub mod prelude {
+    pub use crate::strategies::{
+        GainsSample, Region, gains_below_quarter_kappa, hurwitz_surfaces, loop_points, pendulum_parameters,
+        switching_laws, theorem1_gains, to_pendulum, to_switching, to_vector,
+    };
+    pub use crate::{
+        Bound, DEFAULT_RTOL, Dual64, LoopPoint, LyapunovFunction, Theorem1, check_point, check_state, ci_config,
+        find_counterexample,
+    };
+}

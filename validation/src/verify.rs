@@ -1,0 +1,268 @@
+//! Verifying a canonical scenario's stability claim: the run, and a
+//! pointwise search around it (what `dobc verify NAME` prints).
+
+use crate::claim::{DisturbanceClass, Theorem1};
+use crate::pointwise::{DEFAULT_RTOL, PointError};
+use crate::search::{SearchFailed, SearchPassed, deterministic_config, find_counterexample};
+use crate::strategies::{Region, loop_points, to_switching, to_vector};
+use crate::trajectory::{TrajectoryReport, TrajectorySettings, check_trajectory};
+use dobc_controllers::{SmcController, SmcGains};
+use dobc_core::nalgebra::SVector;
+use dobc_core::{
+    ClosedLoop, Controller, DisturbanceObserver, LinearSurface, LoopState, ParameterError, Reference, RunSettings,
+    Switching, TruePlant, lit,
+};
+use dobc_scenarios::{
+    ControllerSpec, DisturbanceTerm, InputUncertaintySpec, IntegratorSpec, LoopVisitor, ModelErrorSpec, N,
+    ScenarioError, ScenarioSpec, SwitchingSpec, with_closed_loop,
+};
+use num_dual::Dual64;
+use thiserror::Error;
+
+/// Changes to a scenario's design for a verification run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VerifyOptions {
+    /// Replace κ (values below 1/4 build the controller with
+    /// [`SmcGains::outside_theorem`]).
+    pub kappa: Option<f64>,
+    /// Replace η (values ≤ 0 likewise).
+    pub eta: Option<f64>,
+    /// Replace the horizon.
+    pub t_end: Option<f64>,
+    /// Points of the pointwise search.
+    pub cases: u32,
+    /// Seed of the pointwise search (reports are reproducible).
+    pub seed: u64,
+}
+
+impl Default for VerifyOptions {
+    fn default() -> Self {
+        Self {
+            kappa: None,
+            eta: None,
+            t_end: None,
+            cases: 512,
+            seed: 20100101,
+        }
+    }
+}
+
+/// Why a scenario could not be verified at all.
+#[derive(Debug, Error)]
+pub enum VerifyError {
+    /// The scenario does not build.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// A bad value.
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    /// No claim of this crate applies to the scenario.
+    #[error("no stability claim to verify for `{name}`: {reason}")]
+    NotApplicable {
+        /// Scenario.
+        name: String,
+        /// Why.
+        reason: String,
+    },
+    /// The initial state cannot be evaluated.
+    #[error(transparent)]
+    Point(#[from] PointError),
+}
+
+/// The outcome of verifying a scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VerifyReport {
+    /// Scenario name.
+    pub name: String,
+    /// The claim checked.
+    pub claim: String,
+    /// The design checked (gains, and whether they lie inside Theorem 1).
+    pub design: String,
+    /// V along the scenario's run.
+    pub trajectory: TrajectoryReport<N>,
+    /// The region searched pointwise (the run's bounding box, widened).
+    pub region: Region<N>,
+    /// The pointwise search.
+    pub search: Result<SearchPassed<N>, SearchFailed<N>>,
+}
+
+impl VerifyReport {
+    /// True when the claim held along the run and at every searched point.
+    pub fn holds(&self) -> bool {
+        self.trajectory.holds() && self.search.is_ok()
+    }
+}
+
+struct Visit<'a> {
+    name: &'a str,
+    c: SVector<f64, N>,
+    eta: f64,
+    kappa: f64,
+    switching: Switching<f64>,
+    min_gain: f64,
+    class: DisturbanceClass,
+    d_hat0: f64,
+    h: f64,
+    options: VerifyOptions,
+}
+
+impl LoopVisitor<Dual64> for Visit<'_> {
+    type Output = Result<VerifyReport, VerifyError>;
+
+    fn visit<P, O, C, R>(
+        self,
+        closed_loop: ClosedLoop<N, P, O, C, R>,
+        initial: LoopState<Dual64, N, O::State, C::State>,
+        settings: RunSettings<Dual64>,
+    ) -> Self::Output
+    where
+        P: TruePlant<Dual64, N>,
+        O: DisturbanceObserver<Dual64, N>,
+        C: Controller<Dual64, N>,
+        R: Reference<Dual64, N>,
+    {
+        let inside = self.eta > 0.0 && self.kappa >= 0.25;
+        let gains = if inside {
+            SmcGains::new(lit(self.eta))?.with_kappa(lit(self.kappa))?
+        } else {
+            SmcGains::outside_theorem(lit(self.eta), lit(self.kappa))?
+        }
+        .with_min_gain(lit(self.min_gain))?;
+        let controller = SmcController::new(
+            LinearSurface::new(to_vector::<Dual64, N>(&self.c))?,
+            to_switching::<Dual64>(&self.switching)?,
+            gains,
+        );
+        let lp = ClosedLoop::new(
+            closed_loop.plant,
+            closed_loop.observer,
+            controller,
+            closed_loop.reference,
+        );
+        let y0 = lp.initial_state(initial.x, lit(self.d_hat0));
+        let claim = Theorem1::new(self.eta, self.switching, self.class)?;
+        let t_end = settings.t_end.re;
+        let trajectory = check_trajectory(&lp, &claim, y0, &TrajectorySettings::rk4(t_end, self.h)?)?;
+        let span = trajectory.x_max - trajectory.x_min;
+        let pad = span * 0.25 + SVector::<f64, N>::from_element(0.05);
+        let region = Region::new(trajectory.x_min - pad, trajectory.x_max + pad)?
+            .with_time(t_end)?
+            .with_observer_error(2.0, 1.25 * trajectory.max_abs_d_tilde + 0.1)?;
+        let search = find_counterexample(
+            &lp,
+            &claim,
+            &loop_points(&region),
+            deterministic_config(self.options.cases, self.options.seed),
+            DEFAULT_RTOL,
+        );
+        let design = format!(
+            "eta = {}, kappa = {}, s = {}{}",
+            self.eta,
+            self.kappa,
+            match self.switching {
+                Switching::Sign => "sign".to_string(),
+                Switching::Saturation(s) => format!("sat(sigma/{})", s.phi()),
+            },
+            if inside {
+                ""
+            } else {
+                " (outside Theorem 1: built with SmcGains::outside_theorem)"
+            }
+        );
+        Ok(VerifyReport {
+            name: self.name.to_string(),
+            claim: <Theorem1<Switching<f64>> as crate::LyapunovFunction<
+                Dual64,
+                LoopState<Dual64, N, O::State, ()>,
+                N,
+            >>::describe(&claim),
+            design,
+            trajectory,
+            region,
+            search,
+        })
+    }
+}
+
+/// Verifies Theorem 1's claim for `spec`: simulates it (fixed-step RK4 on
+/// dual numbers), checks V along the run, then searches the run's widened
+/// bounding box pointwise. A constant disturbance is checked against
+/// eq. (19), a time-varying one against the input-to-state form.
+///
+/// Scenarios without a sliding-mode controller, or with Δf or Δu (Theorem 2's
+/// setting, whose claim is not implemented yet), are
+/// [`VerifyError::NotApplicable`].
+pub fn verify_scenario(spec: &ScenarioSpec, options: &VerifyOptions) -> Result<VerifyReport, VerifyError> {
+    let not_applicable = |reason: &str| VerifyError::NotApplicable {
+        name: spec.name.clone(),
+        reason: reason.into(),
+    };
+    let ControllerSpec::Smc {
+        c,
+        eta,
+        kappa,
+        switching,
+        min_gain,
+    } = &spec.controller
+    else {
+        return Err(not_applicable(
+            "it has no sliding-mode controller (open loop), so no Lyapunov claim is made",
+        ));
+    };
+    if spec.truth.model_error != ModelErrorSpec::None || spec.truth.input_uncertainty != InputUncertaintySpec::None {
+        return Err(not_applicable(
+            "its truth has a modelling error or input uncertainty: that is Theorem 2's setting (eq. 29), \
+             whose claim needs the adaptive controller and is not implemented yet",
+        ));
+    }
+    let class = if spec
+        .truth
+        .disturbance
+        .iter()
+        .all(|d| matches!(d, DisturbanceTerm::Constant { .. }))
+    {
+        DisturbanceClass::Constant
+    } else {
+        DisturbanceClass::TimeVarying
+    };
+    let h = match spec.integrator {
+        IntegratorSpec::Rk4 { dt } => dt,
+        IntegratorSpec::DormandPrince45 { .. } => {
+            return Err(not_applicable(
+                "it uses the adaptive integrator; the trajectory check is for fixed-step RK4",
+            ));
+        }
+    };
+    let eta_used = options.eta.unwrap_or(*eta);
+    let kappa_used = options.kappa.unwrap_or(*kappa);
+    let sw = match switching {
+        SwitchingSpec::Sign => Switching::Sign,
+        SwitchingSpec::Saturation { phi } => Switching::Saturation(dobc_core::Saturation::new(*phi)?),
+    };
+    let c_vec = crate::strategies::vector_from_slice::<N>("controller.c", c)?;
+    // The scenario builder checks the theorem's gains; the design under test
+    // is built by the visitor, so hand the builder admissible ones.
+    let mut build = spec.clone();
+    if let ControllerSpec::Smc { eta, kappa, .. } = &mut build.controller {
+        *eta = 1.0;
+        *kappa = 0.25;
+    }
+    if let Some(t_end) = options.t_end {
+        build.t_end = t_end;
+    }
+    with_closed_loop::<Dual64, _>(
+        &build,
+        Visit {
+            name: &spec.name,
+            c: c_vec,
+            eta: eta_used,
+            kappa: kappa_used,
+            switching: sw,
+            min_gain: *min_gain,
+            class,
+            d_hat0: spec.d_hat0,
+            h,
+            options: *options,
+        },
+    )?
+}

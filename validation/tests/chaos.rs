@@ -1,0 +1,27 @@
+//! Largest Lyapunov exponents of the gyro (eq. 41) by Benettin renormalisation.
+
+use dobc_core::lit;
+use dobc_core::nalgebra::Vector2;
+use dobc_validation::chaos::{BenettinSettings, gyro_controlled, gyro_open_loop, largest_lyapunov_exponent};
+
+#[test]
+fn gyro_open_loop_is_chaotic_and_controlled_gyro_is_not() {
+    let settings = BenettinSettings::new(5e-3, 20.0, 200.0, 20).unwrap();
+    let open = gyro_open_loop();
+    let y0 = open.initial_state(Vector2::new(lit(0.001), lit(0.5)), lit(0.0));
+    let est = largest_lyapunov_exponent(&open, 0.0, y0, &settings).unwrap();
+    eprintln!(
+        "gyro-open-loop: lambda_1 = {:.4} 1/s, running {:?}",
+        est.exponent, est.running
+    );
+    assert!(est.exponent > 0.05, "{est:?}");
+
+    let controlled = gyro_controlled().unwrap();
+    let y0 = controlled.initial_state(Vector2::new(lit(0.001), lit(0.5)), lit(0.1));
+    let est = largest_lyapunov_exponent(&controlled, 0.0, y0, &settings).unwrap();
+    eprintln!(
+        "controlled gyro: lambda_1 = {:.4} 1/s, running {:?}",
+        est.exponent, est.running
+    );
+    assert!(est.exponent < -0.1, "{est:?}");
+}

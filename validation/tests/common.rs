@@ -1,0 +1,47 @@
+//! Loops shared by the tests: the paper's pendulum with an NDO and eq. (14).
+
+use dobc_controllers::{SmcController, SmcGains};
+use dobc_core::nalgebra::Vector2;
+use dobc_core::{ClosedLoop, ConstantReference, Disturbance, LinearSurface, Switching, Truth, lit};
+use dobc_observers::{LinearGain, Ndo};
+use dobc_plants::{ConstantDisturbance, InvertedPendulum};
+use dobc_validation::Dual64;
+
+pub type PendulumLoop<D, W> = ClosedLoop<
+    2,
+    Truth<InvertedPendulum<Dual64>, D>,
+    Ndo<LinearGain<Dual64, 2>>,
+    SmcController<LinearSurface<Dual64, 2>, W, Dual64>,
+    ConstantReference<Dual64, 2>,
+>;
+
+/// The paper's pendulum, NDO with λ = `lambda` (p = λ x2), c = [1, 1], the
+/// given gains and switching law, disturbance `d`.
+pub fn pendulum_loop<D: Disturbance<Dual64, 2>>(
+    d: D,
+    lambda: f64,
+    gains: SmcGains<Dual64>,
+    switching: Switching<Dual64>,
+) -> PendulumLoop<D, Switching<Dual64>> {
+    let truth = Truth::new(InvertedPendulum::paper(), d);
+    let observer = Ndo::new(LinearGain::on_last_state(lit(lambda)).unwrap());
+    let surface = LinearSurface::new(Vector2::new(lit(1.0), lit(1.0))).unwrap();
+    ClosedLoop::new(
+        truth,
+        observer,
+        SmcController::new(surface, switching, gains),
+        ConstantReference::origin(),
+    )
+}
+
+pub fn constant(d: f64) -> ConstantDisturbance<Dual64> {
+    ConstantDisturbance::new(lit(d)).unwrap()
+}
+
+pub fn sat(phi: f64) -> Switching<Dual64> {
+    Switching::Saturation(dobc_core::Saturation::new(lit(phi)).unwrap())
+}
+
+pub fn sat64(phi: f64) -> Switching<f64> {
+    Switching::Saturation(dobc_core::Saturation::new(phi).unwrap())
+}

@@ -1,0 +1,111 @@
+//! Design checks: Hurwitz (Routh vs faer eigenvalues), SPD, region checks.
+
+use dobc_core::nalgebra::{Matrix2, Matrix3, SVector, Vector2};
+use dobc_core::routh_hurwitz;
+use dobc_observers::{FnGain, LinearGain, Ndo};
+use dobc_plants::InvertedPendulum;
+use dobc_validation::Region;
+use dobc_validation::design::{DesignError, check_hurwitz, check_region, check_spd, polynomial_roots};
+use dobc_validation::prelude::*;
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ci_config(128))]
+
+    /// On random polynomials of degree 1–6 the Routh table and the
+    /// companion-matrix eigenvalues agree, except within 1e-6 (relative) of
+    /// the imaginary axis, where neither verdict is reliable in floating point.
+    #[test]
+    fn routh_table_agrees_with_eigenvalues(a in proptest::collection::vec(-3.0..3.0f64, 2..8)) {
+        let mut a = a;
+        a[0] = a[0].abs().max(0.1); // leading coefficient > 0
+        let roots = polynomial_roots("p", &a).unwrap();
+        let max_real = roots.iter().map(|z| z.0).fold(f64::NEG_INFINITY, f64::max);
+        let modulus = roots.iter().map(|z| z.0.hypot(z.1)).fold(0.0f64, f64::max);
+        prop_assume!(max_real.abs() > 1e-6 * modulus.max(1e-300));
+        let routh = routh_hurwitz(&a).is_ok();
+        prop_assert_eq!(routh, max_real < 0.0, "a = {:?}, roots = {:?}", a, roots);
+    }
+
+    /// Surfaces built from negative real roots pass, and the eigenvalues
+    /// give those roots back.
+    #[test]
+    fn constructed_hurwitz_surfaces_pass(c in hurwitz_surfaces::<5>()) {
+        let report = check_hurwitz(c.as_slice(), 1e-9).unwrap();
+        prop_assert!(report.max_real <= -0.2 + 1e-6 && report.max_real >= -5.0 - 1e-6, "{:?}", report);
+    }
+}
+
+#[test]
+fn a_non_hurwitz_surface_is_named_with_its_root() {
+    // c = [2, 1, 1, 1]: s^3 + s^2 + s + 2, roots with positive real part.
+    let e = check_hurwitz(&[2.0, 1.0, 1.0, 1.0], 1e-9).unwrap_err();
+    eprintln!("{e}");
+    match e {
+        DesignError::NotHurwitz { max_real, .. } => assert!(max_real > 0.0),
+        other => panic!("{other}"),
+    }
+    // s^2 + 1 (c = [1, 0, 1]): roots ±i, on the axis.
+    assert!(check_hurwitz(&[1.0, 0.0, 1.0], 1e-9).is_err());
+}
+
+#[test]
+fn gamma_and_lambda_must_be_symmetric_positive_definite() {
+    assert_eq!(check_spd("Gamma", &(Matrix3::identity() * 10.0), 1e-12).unwrap(), 10.0);
+    let e = check_spd("Lambda", &Matrix2::new(1.0, 0.5, 0.4, 1.0), 1e-12).unwrap_err();
+    assert!(
+        matches!(e, DesignError::NotSymmetric { ref name, i: 1, j: 0, .. } if name == "Lambda"),
+        "{e}"
+    );
+    let e = check_spd("Gamma", &Matrix2::new(1.0, 2.0, 2.0, 1.0), 1e-12).unwrap_err();
+    eprintln!("{e}");
+    match e {
+        DesignError::NotPositiveDefinite { min_eigenvalue, .. } => assert!((min_eigenvalue + 1.0).abs() < 1e-12),
+        other => panic!("{other}"),
+    }
+}
+
+/// The pendulum loses control authority as |x1| → π/2: a region that reaches
+/// there fails, naming the first failing |x1|; a region inside passes.
+#[test]
+fn pendulum_authority_fails_towards_half_pi() {
+    let plant = InvertedPendulum::<f64>::paper();
+    let observer = Ndo::new(LinearGain::on_last_state(1.0).unwrap());
+    let c = Vector2::new(1.0, 1.0);
+    let wide = Region::new(Vector2::new(-1.57, -2.0), Vector2::new(1.57, 2.0)).unwrap();
+    let e = check_region(&plant, &observer, &c, &wide, 315, 0.05).unwrap_err();
+    eprintln!("{e}");
+    match e {
+        DesignError::Authority { x, gain, .. } => {
+            assert!(gain < 0.05);
+            assert!(x[0].abs() > 1.5 && x[0].abs() <= 1.57, "{x:?}");
+        }
+        other => panic!("{other}"),
+    }
+    let inside = Region::new(Vector2::new(-1.4, -2.0), Vector2::new(1.4, 2.0)).unwrap();
+    let r = check_region(&plant, &observer, &c, &inside, 57, 0.05).unwrap();
+    assert!(r.min_authority.0 >= 0.05 && r.min_authority.0 < 0.3, "{r:?}");
+    assert_eq!(r.min_lambda.unwrap().0, 1.0);
+}
+
+/// λ(x) = x1 (p = x1 x2): the region check reports the failing point nearest
+/// the centre, on x1 = 0.
+#[test]
+fn observer_gain_fails_where_it_is_not_positive() {
+    let plant = InvertedPendulum::<f64>::paper();
+    let observer = Ndo::new(FnGain {
+        p: |x: &SVector<f64, 2>| x[0] * x[1],
+        l: |x: &SVector<f64, 2>| Vector2::new(x[1], x[0]),
+    });
+    let region = Region::new(Vector2::new(-1.0, -1.0), Vector2::new(1.0, 1.0)).unwrap();
+    let e = check_region(&plant, &observer, &Vector2::new(1.0, 1.0), &region, 21, 0.05).unwrap_err();
+    eprintln!("{e}");
+    match e {
+        DesignError::ObserverGain { x, lambda, failing, .. } => {
+            assert_eq!(x, vec![0.0, 0.0]);
+            assert_eq!(lambda, 0.0);
+            assert_eq!(failing, 11 * 21); // x1 ≤ 0 on the 21-point grid
+        }
+        other => panic!("{other}"),
+    }
+}

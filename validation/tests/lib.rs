@@ -1,0 +1,11 @@
+//! Integration tests of dobc-validation, gathered in one binary (fast builds).
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+mod chaos;
+mod counterexamples;
+mod design;
+mod downstream;
+mod pointwise;
+mod trajectory;
