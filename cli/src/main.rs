@@ -1,6 +1,7 @@
 //! `dobc`: run the canonical scenarios of Chen & Chen (2010).
 
 mod csv_sink;
+mod verify;
 
 use clap::{Parser, Subcommand};
 use csv_sink::CsvSink;
@@ -24,6 +25,8 @@ enum Command {
     List,
     /// Run one scenario and write its record to DIR/NAME.csv.
     Run(RunArgs),
+    /// Check a scenario's Lyapunov claim along its run and pointwise around it.
+    Verify(verify::VerifyArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -64,6 +67,7 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
+        Command::Verify(args) => verify::main(&args),
     }
 }
 
