@@ -6,6 +6,13 @@
 //! (t + ε, s + ε F(s)): every signal's dual part is then its total time
 //! derivative along the flow, and V̇ = d/dε V(t + ε, s + ε F(s)) with no
 //! hand-written gradient and no integration error.
+//!
+//! The tolerance is relative to Σₖ |V̇ₖ| + |B|, the size of the terms. It
+//! presumes the rounding of the state itself is negligible at that scale,
+//! which fails only within about 1e7 ulps of an equilibrium offset by an
+//! O(1) constant (d̃ = d − d̂ with d = 1.5 cannot be resolved below
+//! ε·1.5): sample regions away from such points, or use the trajectory
+//! check, whose tolerance includes the state's rounding.
 
 use crate::claim::{Bound, ClaimError, Jet, LyapunovFunction, PointSignals};
 use dobc_core::nalgebra::SVector;

@@ -25,3 +25,20 @@ fn gyro_open_loop_is_chaotic_and_controlled_gyro_is_not() {
     );
     assert!(est.exponent < -0.1, "{est:?}");
 }
+
+/// Step-size and horizon sensitivity of the open-loop estimate (slow: run
+/// with `cargo test --release -- --ignored`).
+#[test]
+#[ignore]
+fn open_loop_estimate_is_insensitive_to_step_and_horizon() {
+    let open = gyro_open_loop();
+    let mut estimates = Vec::new();
+    for (h, t) in [(5e-3, 200.0), (2.5e-3, 200.0), (5e-3, 1000.0)] {
+        let settings = BenettinSettings::new(h, 20.0, t, 20).unwrap();
+        let y0 = open.initial_state(Vector2::new(lit(0.001), lit(0.5)), lit(0.0));
+        let est = largest_lyapunov_exponent(&open, 0.0, y0, &settings).unwrap();
+        eprintln!("h = {h}, T = {t}: lambda_1 = {:.4}", est.exponent);
+        estimates.push(est.exponent);
+    }
+    assert!(estimates.iter().all(|e| *e > 0.1), "{estimates:?}");
+}

@@ -109,3 +109,40 @@ fn observer_gain_fails_where_it_is_not_positive() {
         other => panic!("{other}"),
     }
 }
+
+/// W* by least squares (a Theorem 2 hook): a target inside the span of the
+/// basis is fitted to rounding; the pendulum-adaptive Δf with the paper's
+/// 10 Gaussian nodes leaves a residual ε* that the fit reports.
+#[test]
+fn least_squares_weights_and_their_residual() {
+    use dobc_validation::design::fit_weights;
+    let centres: Vec<f64> = (0..10).map(|i| -1.0 + 2.0 * i as f64 / 9.0).collect();
+    let basis = |x: &SVector<f64, 2>, out: &mut [f64]| {
+        for (o, a) in out.iter_mut().zip(centres.iter()) {
+            *o = (-((x[0] - a).powi(2) + (x[1] - a).powi(2))).exp();
+        }
+    };
+    let region = Region::new(Vector2::new(-1.0, -1.0), Vector2::new(1.0, 1.0)).unwrap();
+    let exact = |x: &SVector<f64, 2>| {
+        let mut phi = [0.0; 10];
+        basis(x, &mut phi);
+        Vector2::new(0.0, 0.3 * phi[2] - 0.7 * phi[6])
+    };
+    let fit = fit_weights(10, basis, exact, &region, 21).unwrap();
+    assert!(fit.epsilon_star < 1e-8, "{}", fit.epsilon_star);
+    assert!((fit.w_star[2][1] - 0.3).abs() < 1e-4 && (fit.w_star[6][1] + 0.7).abs() < 1e-4);
+    // Example 1's Δf2 = −0.2 sin(x1) x2 − 0.15 cos(x1) x2 (SPEC §7).
+    let delta_f = |x: &SVector<f64, 2>| Vector2::new(0.0, (-0.2 * x[0].sin() - 0.15 * x[0].cos()) * x[1]);
+    let fit = fit_weights(10, basis, delta_f, &region, 21).unwrap();
+    eprintln!(
+        "pendulum-adaptive: epsilon* = {:.4e} at {:?} over {} points",
+        fit.epsilon_star,
+        fit.worst_x.as_slice(),
+        fit.sampled
+    );
+    assert!(
+        fit.epsilon_star > 1e-6 && fit.epsilon_star < 0.35,
+        "{}",
+        fit.epsilon_star
+    );
+}
