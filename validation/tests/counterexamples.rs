@@ -10,11 +10,14 @@ use dobc_validation::prelude::*;
 use dobc_validation::{Failure, PointError, SearchFailed, Violation};
 
 /// More cases than the passing tests: a search that is expected to find
-/// something must not miss by bad luck (each case hits with probability
-/// well above 5 % for these designs, so 256 cases miss with odds < 1e-5).
+/// something must not miss by bad luck. Measured on 4000 points of
+/// `Region::pendulum()`: 17 % refute κ = 0.1 and 31 % refute η = −0.5, so
+/// 256 cases miss with odds below 1e-20.
 fn search_config() -> proptest::test_runner::Config {
     proptest::test_runner::Config {
         source_file: Some(file!()),
+        // At least 256 cases even when PROPTEST_CASES asks for fewer.
+        cases: ci_config(256).cases.max(256),
         ..ci_config(256)
     }
 }

@@ -107,6 +107,8 @@ fn a_forgotten_kappa_term_is_caught() {
     let claim = Theorem1::constant_disturbance(1.0, Tanh(0.1)).unwrap();
     let config = proptest::test_runner::Config {
         source_file: Some(file!()),
+        // At least 256 cases even when PROPTEST_CASES asks for fewer.
+        cases: ci_config(256).cases.max(256),
         ..ci_config(256)
     };
     match find_counterexample(&lp, &claim, &loop_points(&Region::pendulum()), config, DEFAULT_RTOL) {
