@@ -6,7 +6,10 @@
 //!   the paper's figures.
 //! * `dobc run NAME` or `dobc run --config FILE.toml` runs one scenario into
 //!   `DIR/NAME.csv`; `dobc run NAME --dump-config` prints it as TOML.
+//! * `dobc verify NAME` checks a scenario's Lyapunov claim along its run.
 //! * `dobc list` names the canonical scenarios.
+
+mod verify;
 
 use clap::{Parser, Subcommand};
 use dobc_scenarios::{CANONICAL_NAMES, CsvSink, ScenarioError, ScenarioSpec, Summary, canonical};
@@ -31,6 +34,8 @@ enum Command {
     List,
     /// Run one scenario (canonical, or from a TOML file) and write its record to DIR/NAME.csv.
     Run(RunArgs),
+    /// Check a scenario's Lyapunov claim along its run and pointwise around it.
+    Verify(verify::VerifyArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -83,6 +88,8 @@ fn main() -> ExitCode {
         }
         Command::Run(args) => run(&args),
         Command::Reproduce(args) => reproduce(&args),
+        // verify has three outcomes (holds, fails, no claim): its own exit code.
+        Command::Verify(args) => return verify::main(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
