@@ -332,7 +332,9 @@ impl<T: Scalar, OS, C: Controller<T, N>, K: RowSink> Recorder<T, LoopState<T, N,
         let sm = &mut self.summary;
         sm.steps += 1;
         sm.t_final = to_f64(t);
-        sm.x_final = s.x.iter().map(|x| to_f64(*x)).collect();
+        // Reuses the buffer: no allocation per step.
+        sm.x_final.clear();
+        sm.x_final.extend(s.x.iter().map(|x| to_f64(*x)));
         sm.final_error = to_f64((s.x - o.x_ref).norm());
         sm.max_abs_u = sm.max_abs_u.max(to_f64(o.u).abs());
     }
@@ -364,7 +366,7 @@ impl<T: Scalar, K: RowSink> LoopVisitor<T> for RunVisitor<'_, K> {
             name: self.name.to_string(),
             steps: 0,
             t_final: 0.0,
-            x_final: Vec::new(),
+            x_final: Vec::with_capacity(N),
             final_error: f64::NAN,
             max_abs_u: 0.0,
         };
