@@ -23,9 +23,9 @@
 //! inside the boundary layer (SPEC §5). W*, ε*, ρ* are the claim's constants
 //! (known where the truth is built to meet Assumptions 1–2; for a given Δf, W*
 //! is a least-squares fit). The adaptive states are sampled by the user's
-//! strategy and passed to [`crate::check_state`]; nothing else changes. No
-//! Theorem 2 claim is shipped here yet: the adaptive controller is not in
-//! this workspace.
+//! strategy and passed to [`crate::check_state`]; nothing else changes.
+//! [`crate::theorem2::Theorem2`] is that claim (with the correction the
+//! pointwise checker forces: see [`crate::theorem2`]).
 
 use dobc_core::nalgebra::SVector;
 use dobc_core::{LoopOutput, LoopState, ParameterError, Scalar, SwitchingLaw, require_finite};
@@ -120,6 +120,19 @@ pub enum ClaimError {
         claim: String,
         /// The signal (σ needs a sliding-mode controller).
         signal: &'static str,
+    },
+    /// The claim reads the controller state by position (Theorem 2: Ŵ, ε̂,
+    /// ρ̂) and this loop's controller state has another size.
+    #[error(
+        "claim `{claim}` expects a controller state of {expected} components (W_hat, eps_hat, rho_hat), found {found}"
+    )]
+    StateLayout {
+        /// The claim.
+        claim: String,
+        /// Components expected (K·n + 1 + p).
+        expected: usize,
+        /// Components found.
+        found: usize,
     },
 }
 

@@ -26,9 +26,11 @@
 //!   renormalisation, the tangent carried in the dual parts.
 //! - **Scenarios** ([`verify_scenario`]): what `dobc verify NAME` prints.
 //!
-//! Theorem 2 (eq. 29) plugs in by implementing [`LyapunovFunction`] over a
-//! loop state with the adaptive estimates; see [`claim`] for the extension
-//! point. No Theorem 2 result is claimed by this crate yet.
+//! - **Theorem 2** ([`theorem2`]): V of eq. (29) over the adaptive loop state,
+//!   as the paper states it and in the corrected input-to-state form that
+//!   accounts for the observer seeing l(Δf + g1Δu) (SPEC §5's open point);
+//!   sampled adaptive states, a counterexample search, a measurement along a
+//!   run and the least-squares W*, ε* of a given Δf.
 
 pub mod chaos;
 pub mod claim;
@@ -36,6 +38,7 @@ pub mod design;
 mod pointwise;
 mod search;
 pub mod strategies;
+pub mod theorem2;
 mod trajectory;
 mod verify;
 

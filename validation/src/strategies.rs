@@ -117,7 +117,7 @@ impl Region<2> {
 
 /// A value in [−m, m] that is exactly 0 a quarter of the time (and shrinks
 /// towards 0).
-fn symmetric(m: f64) -> BoxedStrategy<f64> {
+pub(crate) fn symmetric(m: f64) -> BoxedStrategy<f64> {
     if m > 0.0 {
         prop_oneof![3 => -m..m, 1 => Just(0.0)].boxed()
     } else {
@@ -125,7 +125,7 @@ fn symmetric(m: f64) -> BoxedStrategy<f64> {
     }
 }
 
-fn interval(lo: f64, hi: f64) -> BoxedStrategy<f64> {
+pub(crate) fn interval(lo: f64, hi: f64) -> BoxedStrategy<f64> {
     if hi > lo { (lo..hi).boxed() } else { Just(lo).boxed() }
 }
 

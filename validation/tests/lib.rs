@@ -8,4 +8,5 @@ mod counterexamples;
 mod design;
 mod downstream;
 mod pointwise;
+mod theorem2;
 mod trajectory;
