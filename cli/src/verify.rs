@@ -1,11 +1,14 @@
 //! `dobc verify NAME`: check a scenario's Lyapunov claim along its run and
-//! pointwise around it (dobc-validation, SPEC §9).
+//! pointwise around it (dobc-validation, SPEC §9). Adaptive scenarios check
+//! Theorem 2 (eq. 29) along the run, as stated and in the corrected form.
 //!
 //! Exit codes: 0 the claim holds, 1 it does not (a counterexample or a rise
 //! of V is printed), 2 no claim applies or the scenario cannot be built.
 
-use dobc_scenarios::{CANONICAL_NAMES, canonical};
-use dobc_validation::{Failure, SearchFailed, VerifyError, VerifyOptions, VerifyReport, verify_scenario};
+use dobc_scenarios::{CANONICAL_NAMES, ControllerSpec, canonical};
+use dobc_validation::{
+    Failure, SearchFailed, VerifyError, VerifyOptions, VerifyReport, verify_adaptive_scenario, verify_scenario,
+};
 use std::process::ExitCode;
 
 /// Arguments of `dobc verify`.
@@ -48,16 +51,27 @@ pub fn main(args: &VerifyArgs) -> ExitCode {
         cases: args.cases,
         seed: args.seed,
     };
+    if matches!(spec.controller, ControllerSpec::Adaptive { .. }) {
+        // Theorem 2 (eq. 29) along the run; the verdict is the paper's claim.
+        return match verify_adaptive_scenario(&spec, &options) {
+            Ok(report) => {
+                print!("{report}");
+                verdict(report.holds())
+            }
+            Err(e @ VerifyError::NotApplicable { .. }) => {
+                eprintln!("{e}");
+                ExitCode::from(2)
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(2)
+            }
+        };
+    }
     match verify_scenario(&spec, &options) {
         Ok(report) => {
             print_report(&report);
-            if report.holds() {
-                println!("verdict: the claim HOLDS");
-                ExitCode::SUCCESS
-            } else {
-                println!("verdict: the claim FAILS");
-                ExitCode::FAILURE
-            }
+            verdict(report.holds())
         }
         Err(e @ VerifyError::NotApplicable { .. }) => {
             eprintln!("{e}");
@@ -67,6 +81,16 @@ pub fn main(args: &VerifyArgs) -> ExitCode {
             eprintln!("error: {e}");
             ExitCode::from(2)
         }
+    }
+}
+
+fn verdict(holds: bool) -> ExitCode {
+    if holds {
+        println!("verdict: the claim HOLDS");
+        ExitCode::SUCCESS
+    } else {
+        println!("verdict: the claim FAILS");
+        ExitCode::FAILURE
     }
 }
 

@@ -39,3 +39,19 @@ fn open_loop_has_no_claim() {
     assert_eq!(code, 2, "{text}");
     assert!(text.contains("no sliding-mode controller"), "{text}");
 }
+
+#[test]
+fn adaptive_scenarios_check_theorem_2_along_the_run() {
+    for name in ["pendulum-adaptive", "gyro-adaptive"] {
+        let (code, text) = verify(&[name, "--t-end", "1"]);
+        println!("{text}");
+        assert_eq!(code, 0, "{text}");
+        assert!(text.contains("Theorem 2 as stated"), "{text}");
+        assert!(text.contains("corrected claim"), "{text}");
+        assert!(text.contains("largest rise of V between steps"), "{text}");
+        assert!(text.contains("worst margin B - dV/dt (claimed)"), "{text}");
+        assert!(text.contains("verdict: the claim HOLDS"), "{text}");
+    }
+    let (code, text) = verify(&["pendulum-adaptive", "--kappa", "0.1"]);
+    assert_eq!(code, 2, "{text}");
+}

@@ -41,6 +41,7 @@ pub mod strategies;
 pub mod theorem2;
 mod trajectory;
 mod verify;
+mod verify_adaptive;
 
 pub use claim::{Bound, ClaimError, DisturbanceClass, Jet, LyapunovFunction, PointSignals, Theorem1};
 pub use num_dual::Dual64;
@@ -55,6 +56,7 @@ pub use search::{
 pub use strategies::Region;
 pub use trajectory::{Chattering, Rise, TrajectoryReport, TrajectorySettings, WorstMargin, check_trajectory};
 pub use verify::{VerifyError, VerifyOptions, VerifyReport, verify_scenario};
+pub use verify_adaptive::{AdaptiveVerifyReport, verify_adaptive_scenario};
 
 /// Everything a downstream `proptest!` block needs.
 pub mod prelude {

@@ -67,6 +67,9 @@ pub enum VerifyError {
     /// The initial state cannot be evaluated.
     #[error(transparent)]
     Point(#[from] PointError),
+    /// A design check or fit failed (the W* fit of Theorem 2).
+    #[error(transparent)]
+    Design(#[from] crate::design::DesignError),
 }
 
 /// The outcome of verifying a scenario.
@@ -190,8 +193,8 @@ impl LoopVisitor<Dual64> for Visit<'_> {
 /// eq. (19), a time-varying one against the input-to-state form.
 ///
 /// Scenarios without a sliding-mode controller, or with Δf or Δu (Theorem 2's
-/// setting, whose claim is not implemented yet), are
-/// [`VerifyError::NotApplicable`].
+/// setting: adaptive scenarios go to [`crate::verify_adaptive_scenario`]),
+/// are [`VerifyError::NotApplicable`].
 pub fn verify_scenario(spec: &ScenarioSpec, options: &VerifyOptions) -> Result<VerifyReport, VerifyError> {
     let not_applicable = |reason: &str| VerifyError::NotApplicable {
         name: spec.name.clone(),
@@ -212,7 +215,7 @@ pub fn verify_scenario(spec: &ScenarioSpec, options: &VerifyOptions) -> Result<V
     if spec.truth.model_error != ModelErrorSpec::None || spec.truth.input_uncertainty != InputUncertaintySpec::None {
         return Err(not_applicable(
             "its truth has a modelling error or input uncertainty: that is Theorem 2's setting (eq. 29), \
-             whose claim needs the adaptive controller and is not implemented yet",
+             whose claim needs the adaptive controller (see verify_adaptive_scenario)",
         ));
     }
     let class = if spec
