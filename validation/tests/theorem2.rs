@@ -457,7 +457,7 @@ fn theorem2_along_the_pendulum_adaptive_run() {
 /// β sin x1, no Δu. Outside the layer both bounds hold; inside it the
 /// paper's formula is exceeded at more states than the corrected one (the
 /// observer p = 10 x2 sees Δf = β sin x1), measured over the whole 20 s run
-/// as 456 against 0 of 19814.
+/// as 455 against 0 of 19814 (`dobc verify gyro-adaptive`).
 #[test]
 fn theorem2_along_the_gyro_adaptive_run() {
     let spec = dobc_scenarios::canonical("gyro-adaptive").unwrap();
