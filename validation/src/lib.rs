@@ -26,9 +26,11 @@
 //!   renormalisation, the tangent carried in the dual parts.
 //! - **Scenarios** ([`verify_scenario`]): what `dobc verify NAME` prints.
 //!
-//! Theorem 2 (eq. 29) plugs in by implementing [`LyapunovFunction`] over a
-//! loop state with the adaptive estimates; see [`claim`] for the extension
-//! point. No Theorem 2 result is claimed by this crate yet.
+//! - **Theorem 2** ([`theorem2`]): V of eq. (29) over the adaptive loop state,
+//!   as the paper states it and in the corrected input-to-state form that
+//!   accounts for the observer seeing l(Δf + g1Δu) (SPEC §5's open point);
+//!   sampled adaptive states, a counterexample search, a measurement along a
+//!   run and the least-squares W*, ε* of a given Δf.
 
 pub mod chaos;
 pub mod claim;
@@ -36,8 +38,10 @@ pub mod design;
 mod pointwise;
 mod search;
 pub mod strategies;
+pub mod theorem2;
 mod trajectory;
 mod verify;
+mod verify_adaptive;
 
 pub use claim::{Bound, ClaimError, DisturbanceClass, Jet, LyapunovFunction, PointSignals, Theorem1};
 pub use num_dual::Dual64;
@@ -52,6 +56,7 @@ pub use search::{
 pub use strategies::Region;
 pub use trajectory::{Chattering, Rise, TrajectoryReport, TrajectorySettings, WorstMargin, check_trajectory};
 pub use verify::{VerifyError, VerifyOptions, VerifyReport, verify_scenario};
+pub use verify_adaptive::{AdaptiveVerifyReport, verify_adaptive_scenario};
 
 /// Everything a downstream `proptest!` block needs.
 pub mod prelude {
