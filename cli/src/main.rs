@@ -44,7 +44,7 @@ struct ReproduceArgs {
     #[arg(long, default_value = "out")]
     out: PathBuf,
     /// Shorten every scenario to this horizon (s); the paper checks are then not meaningful.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     t_end: Option<f64>,
 }
 
