@@ -7,13 +7,18 @@ use dobc_observers::{LinearGain, Ndo};
 use dobc_plants::{ConstantDisturbance, InvertedPendulum};
 use dobc_validation::Dual64;
 
-pub type PendulumLoop<D, W> = ClosedLoop<
+/// The paper's pendulum with disturbance `D`, observer `O`, eq. (14) with
+/// switching law `W`, regulating to the origin.
+pub type PendulumLoopWith<D, O, W> = ClosedLoop<
     2,
     Truth<InvertedPendulum<Dual64>, D>,
-    Ndo<LinearGain<Dual64, 2>>,
+    O,
     SmcController<LinearSurface<Dual64, 2>, W, Dual64>,
     ConstantReference<Dual64, 2>,
 >;
+
+/// [`PendulumLoopWith`] with the NDO of a linear gain.
+pub type PendulumLoop<D, W> = PendulumLoopWith<D, Ndo<LinearGain<Dual64, 2>>, W>;
 
 /// The paper's pendulum, NDO with λ = `lambda` (p = λ x2), c = [1, 1], the
 /// given gains and switching law, disturbance `d`.
@@ -23,8 +28,19 @@ pub fn pendulum_loop<D: Disturbance<Dual64, 2>>(
     gains: SmcGains<Dual64>,
     switching: Switching<Dual64>,
 ) -> PendulumLoop<D, Switching<Dual64>> {
-    let truth = Truth::new(InvertedPendulum::paper(), d);
     let observer = Ndo::new(LinearGain::on_last_state(lit(lambda)).unwrap());
+    pendulum_loop_with(d, observer, gains, switching)
+}
+
+/// The paper's pendulum with any observer, c = [1, 1], the given gains and
+/// switching law, disturbance `d`.
+pub fn pendulum_loop_with<D: Disturbance<Dual64, 2>, O, W>(
+    d: D,
+    observer: O,
+    gains: SmcGains<Dual64>,
+    switching: W,
+) -> PendulumLoopWith<D, O, W> {
+    let truth = Truth::new(InvertedPendulum::paper(), d);
     let surface = LinearSurface::new(Vector2::new(lit(1.0), lit(1.0))).unwrap();
     ClosedLoop::new(
         truth,

@@ -1,11 +1,12 @@
 //! Designs outside Theorem 1 must yield a (shrunk) counterexample.
 
-use crate::common::{constant, pendulum_loop, sat, sat64};
-use dobc_controllers::{SmcController, SmcGains};
+use crate::common::{constant, pendulum_loop, pendulum_loop_with, sat, sat64};
+use dobc_controllers::SmcGains;
 use dobc_core::nalgebra::{SVector, Vector2};
-use dobc_core::{ClosedLoop, ConstantReference, EvalError, LinearSurface, Switching, Truth, lit};
-use dobc_observers::{FnGain, LinearGain, Ndo, NoObserver};
-use dobc_plants::InvertedPendulum;
+use dobc_core::{
+    ClosedLoop, Controller, DisturbanceObserver, EvalError, LoopState, Reference, Switching, TruePlant, lit,
+};
+use dobc_observers::{FnGain, Ndo, NoObserver};
 use dobc_validation::prelude::*;
 use dobc_validation::{Failure, PointError, SearchFailed, Violation};
 
@@ -20,6 +21,27 @@ fn search_config() -> proptest::test_runner::Config {
         cases: ci_config(256).cases.max(256),
         ..ci_config(256)
     }
+}
+
+/// Searches `Region::pendulum()` for a counterexample to `claim` on `lp`.
+fn search_pendulum<P, O, C, R, V>(
+    lp: &ClosedLoop<2, P, O, C, R>,
+    claim: &V,
+) -> Result<dobc_validation::SearchPassed<2>, SearchFailed<2>>
+where
+    P: TruePlant<Dual64, 2>,
+    O: DisturbanceObserver<Dual64, 2>,
+    C: Controller<Dual64, 2>,
+    R: Reference<Dual64, 2>,
+    V: LyapunovFunction<Dual64, LoopState<Dual64, 2, O::State, C::State>, 2>,
+{
+    find_counterexample(
+        lp,
+        claim,
+        &loop_points(&Region::pendulum()),
+        search_config(),
+        DEFAULT_RTOL,
+    )
 }
 
 fn expect_counterexample<const N: usize>(
@@ -43,13 +65,7 @@ fn kappa_below_a_quarter_is_refuted_near_the_predicted_ratio() {
     let gains = SmcGains::outside_theorem(lit(eta), lit(kappa)).unwrap();
     let lp = pendulum_loop(constant(1.5), lambda, gains, sat(0.05));
     let claim = Theorem1::constant_disturbance(eta, sat64(0.05)).unwrap();
-    let c = expect_counterexample(find_counterexample(
-        &lp,
-        &claim,
-        &loop_points(&Region::pendulum()),
-        search_config(),
-        DEFAULT_RTOL,
-    ));
+    let c = expect_counterexample(search_pendulum(&lp, &claim));
     let Failure::Violation { violation, report } = &c.failure else {
         panic!("{c}")
     };
@@ -76,13 +92,7 @@ fn the_same_search_passes_with_kappa_a_quarter() {
     let gains = SmcGains::new(lit(1.0)).unwrap();
     let lp = pendulum_loop(constant(1.5), 1.0, gains, sat(0.05));
     let claim = Theorem1::constant_disturbance(1.0, sat64(0.05)).unwrap();
-    let r = find_counterexample(
-        &lp,
-        &claim,
-        &loop_points(&Region::pendulum()),
-        search_config(),
-        DEFAULT_RTOL,
-    );
+    let r = search_pendulum(&lp, &claim);
     let passed = r.unwrap_or_else(|e| panic!("{e}"));
     eprintln!(
         "kappa = 1/4: {} cases, tightest relative margin {:?}",
@@ -99,13 +109,7 @@ fn non_positive_eta_is_refuted_as_not_decreasing() {
     let gains = SmcGains::outside_theorem(lit(eta), lit(0.25)).unwrap();
     let lp = pendulum_loop(constant(1.5), 1.0, gains, Switching::Sign);
     let claim = Theorem1::constant_disturbance(eta, Switching::<f64>::Sign).unwrap();
-    let c = expect_counterexample(find_counterexample(
-        &lp,
-        &claim,
-        &loop_points(&Region::pendulum()),
-        search_config(),
-        DEFAULT_RTOL,
-    ));
+    let c = expect_counterexample(search_pendulum(&lp, &claim));
     assert!(
         matches!(
             c.failure,
@@ -125,23 +129,9 @@ fn non_positive_eta_is_refuted_as_not_decreasing() {
 #[test]
 fn negative_observer_gain_is_reported_not_skipped() {
     let gains = SmcGains::new(lit(1.0)).unwrap();
-    let truth = Truth::new(InvertedPendulum::paper(), constant(1.0));
-    let observer = Ndo::new(LinearGain::on_last_state(lit(-1.0)).unwrap());
-    let surface = LinearSurface::new(Vector2::new(lit(1.0), lit(1.0))).unwrap();
-    let lp = ClosedLoop::new(
-        truth,
-        observer,
-        SmcController::new(surface, sat(0.05), gains),
-        ConstantReference::origin(),
-    );
+    let lp = pendulum_loop(constant(1.0), -1.0, gains, sat(0.05));
     let claim = Theorem1::constant_disturbance(1.0, sat64(0.05)).unwrap();
-    let c = expect_counterexample(find_counterexample(
-        &lp,
-        &claim,
-        &loop_points(&Region::pendulum()),
-        search_config(),
-        DEFAULT_RTOL,
-    ));
+    let c = expect_counterexample(search_pendulum(&lp, &claim));
     match c.failure {
         Failure::Unevaluable(PointError::Eval(EvalError::ObserverGainNotPositive { lambda, .. })) => {
             assert_eq!(lambda, -1.0)
@@ -155,26 +145,13 @@ fn negative_observer_gain_is_reported_not_skipped() {
 #[test]
 fn state_dependent_observer_gain_fails_where_it_is_not_positive() {
     let gains = SmcGains::new(lit(1.0)).unwrap();
-    let truth = Truth::new(InvertedPendulum::paper(), constant(1.0));
     let gain = FnGain {
         p: |x: &SVector<Dual64, 2>| x[0] * x[1],
         l: |x: &SVector<Dual64, 2>| Vector2::new(x[1], x[0]),
     };
-    let surface = LinearSurface::new(Vector2::new(lit(1.0), lit(1.0))).unwrap();
-    let lp = ClosedLoop::new(
-        truth,
-        Ndo::new(gain),
-        SmcController::new(surface, sat(0.05), gains),
-        ConstantReference::origin(),
-    );
+    let lp = pendulum_loop_with(constant(1.0), Ndo::new(gain), gains, sat(0.05));
     let claim = Theorem1::constant_disturbance(1.0, sat64(0.05)).unwrap();
-    let c = expect_counterexample(find_counterexample(
-        &lp,
-        &claim,
-        &loop_points(&Region::pendulum()),
-        search_config(),
-        DEFAULT_RTOL,
-    ));
+    let c = expect_counterexample(search_pendulum(&lp, &claim));
     match c.failure {
         Failure::Unevaluable(PointError::Eval(EvalError::ObserverGainNotPositive { lambda, .. })) => {
             assert!(lambda <= 0.0);
@@ -189,21 +166,8 @@ fn state_dependent_observer_gain_fails_where_it_is_not_positive() {
 #[test]
 fn no_observer_with_disturbance_above_eta_is_refuted() {
     let gains = SmcGains::new(lit(0.5)).unwrap();
-    let truth = Truth::new(InvertedPendulum::paper(), constant(1.5));
-    let surface = LinearSurface::new(Vector2::new(lit(1.0), lit(1.0))).unwrap();
-    let lp = ClosedLoop::new(
-        truth,
-        NoObserver,
-        SmcController::new(surface, sat(0.05), gains),
-        ConstantReference::origin(),
-    );
+    let lp = pendulum_loop_with(constant(1.5), NoObserver, gains, sat(0.05));
     let claim = Theorem1::constant_disturbance(0.5, sat64(0.05)).unwrap();
-    let c = expect_counterexample(find_counterexample(
-        &lp,
-        &claim,
-        &loop_points(&Region::pendulum()),
-        search_config(),
-        DEFAULT_RTOL,
-    ));
+    let c = expect_counterexample(search_pendulum(&lp, &claim));
     assert!(matches!(c.failure, Failure::Violation { .. }), "{c}");
 }
