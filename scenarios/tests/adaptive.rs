@@ -2,40 +2,13 @@
 //! behave as the paper and the derivations in SPEC §5 say.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
 
+mod common;
+use common::Rows;
+
 use dobc_scenarios::{
-    ApproximatorSpec, BasisKind, ControllerSpec, MatrixSpec, NodesSpec, RowSink, ScenarioError, ScenarioSpec,
-    canonical, run,
+    ApproximatorSpec, BasisKind, ControllerSpec, MatrixSpec, NodesSpec, ScenarioError, ScenarioSpec, canonical, run,
 };
 use std::f64::consts::PI;
-
-/// Keeps every row in memory (fine for tests).
-#[derive(Default)]
-struct Rows {
-    names: Vec<String>,
-    rows: Vec<Vec<Option<f64>>>,
-}
-
-impl RowSink for Rows {
-    fn columns(&mut self, names: &[String]) -> std::io::Result<()> {
-        self.names = names.to_vec();
-        Ok(())
-    }
-    fn row(&mut self, values: &[Option<f64>]) -> std::io::Result<()> {
-        self.rows.push(values.to_vec());
-        Ok(())
-    }
-}
-
-impl Rows {
-    fn col(&self, name: &str) -> Vec<f64> {
-        let i = self
-            .names
-            .iter()
-            .position(|n| n == name)
-            .unwrap_or_else(|| panic!("no column {name}"));
-        self.rows.iter().map(|r| r[i].unwrap()).collect()
-    }
-}
 
 fn spec(name: &str) -> ScenarioSpec {
     canonical(name).unwrap_or_else(|| panic!("no scenario {name}"))
@@ -60,17 +33,17 @@ fn adaptive_records_have_the_estimate_columns() {
     assert_eq!(rows.names, want);
     // Adaptive states start at 0; d̂(0) = −1.
     assert_eq!(&rows.rows[0][9..], &[Some(0.0); 4]);
-    assert_eq!(rows.col("d_hat")[0], -1.0);
+    assert_eq!(rows.column("d_hat")[0], -1.0);
     // They move once σ ≠ 0: ε̂̇ = k‖c‖|σ| > 0.
-    assert!(rows.col("eps_hat")[1] > 0.0 && rows.col("rho_hat_1")[1] > 0.0);
+    assert!(rows.column("eps_hat")[1] > 0.0 && rows.column("rho_hat_1")[1] > 0.0);
 
     let rows = run_rows(&short("gyro-adaptive"));
     let mut want: Vec<&str> = contract.to_vec();
     want.extend(["W_hat_norm", "eps_hat"]);
     assert_eq!(rows.names, want, "no bound estimator: no rho columns");
-    assert_eq!(rows.col("x1_ref")[0], 0.2);
+    assert_eq!(rows.column("x1_ref")[0], 0.2);
     // d̂(0) = 0.1 via z(0) = d̂(0) − p(x(0)) = 0.1 − 10·0.5.
-    assert!((rows.col("d_hat")[0] - 0.1).abs() < 1e-14);
+    assert!((rows.column("d_hat")[0] - 0.1).abs() < 1e-14);
 }
 
 /// Figs. 11–14: x1 → 0.2 with |x1 − 0.2| < 0.02 for t > 5 s, and u within
@@ -78,7 +51,7 @@ fn adaptive_records_have_the_estimate_columns() {
 #[test]
 fn gyro_adaptive_tracks_within_the_papers_input_range() {
     let rows = run_rows(&spec("gyro-adaptive"));
-    let (t, x1, u) = (rows.col("t"), rows.col("x1"), rows.col("u"));
+    let (t, x1, u) = (rows.column("t"), rows.column("x1"), rows.column("u"));
     assert_eq!(t.len(), 20001);
     let worst = t
         .iter()
@@ -119,7 +92,7 @@ fn gyro_adaptive_tracks_within_the_papers_input_range() {
 #[test]
 fn gyro_adaptive_estimate_lags_like_a_first_order_observer() {
     let rows = run_rows(&spec("gyro-adaptive"));
-    let (t, d, d_hat) = (rows.col("t"), rows.col("d"), rows.col("d_hat"));
+    let (t, d, d_hat) = (rows.column("t"), rows.column("d"), rows.column("d_hat"));
     let err: Vec<f64> = (0..t.len())
         .filter(|&i| t[i] > 5.0 && t[i] <= 5.0 + 4.0 * PI)
         .map(|i| d_hat[i] - d[i])
@@ -145,7 +118,7 @@ fn gyro_adaptive_estimate_lags_like_a_first_order_observer() {
 
 /// IAE of x1 (rectangle rule, h = 1e-3) and final |x|.
 fn iae_and_final(rows: &Rows) -> (f64, f64) {
-    let (x1, x2) = (rows.col("x1"), rows.col("x2"));
+    let (x1, x2) = (rows.column("x1"), rows.column("x2"));
     let iae = x1.iter().map(|v| v.abs()).sum::<f64>() * 1e-3;
     (iae, x1.last().unwrap().hypot(*x2.last().unwrap()))
 }
@@ -167,7 +140,7 @@ fn pendulum_adaptive_tracks_at_least_as_well_as_eq_14() {
     assert!(fin_a < 1e-8, "final |x| = {fin_a:e}");
     // The paper's figures: |u| ≲ 3 N with sat; ours peaks a little higher
     // at t = 0 where the adaptive terms add to the reaching effort.
-    let u_max = a.col("u").iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let u_max = a.column("u").iter().map(|v| v.abs()).fold(0.0, f64::max);
     assert!(u_max < 4.0, "max |u| = {u_max}");
 }
 
@@ -199,10 +172,10 @@ fn fuzzy_grid_with_options_runs() {
     weight_law.leakage = Some(0.01);
     error_law.dead_zone = Some(0.05);
     let rows = run_rows(&s);
-    let w = rows.col("W_hat_norm");
+    let w = rows.column("W_hat_norm");
     assert!(w.iter().all(|v| *v <= 1.0 + 1e-9), "projection bound");
-    let t = rows.col("t");
-    let x1 = rows.col("x1");
+    let t = rows.column("t");
+    let x1 = rows.column("x1");
     let worst = (0..t.len())
         .filter(|&i| t[i] > 5.0)
         .map(|i| (x1[i] - 0.2).abs())
@@ -212,7 +185,7 @@ fn fuzzy_grid_with_options_runs() {
     assert!(worst < 0.1, "max |x1 - 0.2| for t > 5 = {worst}");
     // The dead zone: ε̂ does not move over a step that stays well inside
     // |σ| < 0.05, and does outside it.
-    let (sigma, eps) = (rows.col("sigma"), rows.col("eps_hat"));
+    let (sigma, eps) = (rows.column("sigma"), rows.column("eps_hat"));
     let (mut inside, mut outside) = (0, 0);
     for i in 0..t.len() - 1 {
         if sigma[i].abs() < 0.04 && sigma[i + 1].abs() < 0.04 {

@@ -1,38 +1,11 @@
 //! The canonical scenarios behave as SPEC §7 says.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
 
+mod common;
+use common::Rows;
+
 use dobc_core::{EvalError, SimError};
-use dobc_scenarios::{CANONICAL_NAMES, RowSink, ScenarioError, ScenarioSpec, canonical, run};
-
-/// Keeps every row in memory (fine for tests).
-#[derive(Default)]
-struct Rows {
-    names: Vec<String>,
-    rows: Vec<Vec<Option<f64>>>,
-}
-
-impl RowSink for Rows {
-    fn columns(&mut self, names: &[String]) -> std::io::Result<()> {
-        self.names = names.to_vec();
-        Ok(())
-    }
-    fn row(&mut self, values: &[Option<f64>]) -> std::io::Result<()> {
-        self.rows.push(values.to_vec());
-        Ok(())
-    }
-}
-
-impl Rows {
-    fn col(&self, name: &str) -> usize {
-        self.names
-            .iter()
-            .position(|n| n == name)
-            .unwrap_or_else(|| panic!("no column {name}"))
-    }
-    fn last(&self, name: &str) -> f64 {
-        self.rows.last().unwrap()[self.col(name)].unwrap()
-    }
-}
+use dobc_scenarios::{CANONICAL_NAMES, ScenarioError, ScenarioSpec, canonical, run};
 
 fn spec(name: &str) -> ScenarioSpec {
     canonical(name).unwrap_or_else(|| panic!("no scenario {name}"))
@@ -62,7 +35,7 @@ fn pendulum_sat_regulates_to_1e_8() {
     assert!(x.0.hypot(x.1) < 1e-8, "|x(30)| = {:e}", x.0.hypot(x.1));
     // The paper's figures: |u| ≲ 3 N; d̃ from ≈1 to near 0 within ≈5 s.
     assert!(s.max_abs_u < 3.0, "max |u| = {}", s.max_abs_u);
-    let (t, d, dh) = (rows.col("t"), rows.col("d"), rows.col("d_hat"));
+    let (t, d, dh) = (rows.index("t"), rows.index("d"), rows.index("d_hat"));
     let at5 = rows.rows.iter().find(|r| r[t].unwrap() >= 5.0).unwrap();
     assert!((at5[d].unwrap() - at5[dh].unwrap()).abs() < 0.02);
 }
@@ -98,7 +71,7 @@ fn initial_estimate_is_d_hat0() {
         t_end: 0.01,
         ..spec("pendulum-sign")
     });
-    assert_eq!(rows.rows[0][rows.col("d_hat")], Some(-1.0));
+    assert_eq!(rows.rows[0][rows.index("d_hat")], Some(-1.0));
 }
 
 #[test]
@@ -162,7 +135,7 @@ fn f32_and_f64_agree_to_f32_precision() {
     run::<f64, _>(&s, 1, &mut b).unwrap();
     assert_eq!(a.rows.len(), b.rows.len());
     // One evaluation: f32 relative precision.
-    let u = a.col("u");
+    let u = a.index("u");
     let (u32_, u64_) = (a.rows[0][u].unwrap(), b.rows[0][u].unwrap());
     assert!(
         (u32_ - u64_).abs() <= 4.0 * f32::EPSILON as f64 * u64_.abs(),

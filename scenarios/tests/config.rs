@@ -1,20 +1,10 @@
 //! Scenario files: the TOML round trip, and errors that name key and line.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
 
-use dobc_scenarios::{CANONICAL_NAMES, RowSink, ScenarioSpec, canonical, from_toml, run, to_toml};
+mod common;
+use common::Rows;
 
-#[derive(Default)]
-struct Rows(Vec<Vec<Option<f64>>>);
-
-impl RowSink for Rows {
-    fn columns(&mut self, _names: &[String]) -> std::io::Result<()> {
-        Ok(())
-    }
-    fn row(&mut self, values: &[Option<f64>]) -> std::io::Result<()> {
-        self.0.push(values.to_vec());
-        Ok(())
-    }
-}
+use dobc_scenarios::{CANONICAL_NAMES, ScenarioSpec, canonical, from_toml, run, to_toml};
 
 fn line_containing(text: &str, needle: &str) -> usize {
     text.lines().position(|l| l.contains(needle)).unwrap() + 1
@@ -36,8 +26,8 @@ fn every_canonical_scenario_round_trips_to_the_identical_run() {
         let ra = run::<f64, _>(&short(&spec), 1, &mut a).map(|s| s.steps);
         let rb = run::<f64, _>(&short(&back), 1, &mut b).map(|s| s.steps);
         assert_eq!(ra.ok(), rb.ok(), "{name}");
-        assert_eq!(a.0.len(), b.0.len());
-        for (x, y) in a.0.iter().zip(&b.0) {
+        assert_eq!(a.rows.len(), b.rows.len());
+        for (x, y) in a.rows.iter().zip(&b.rows) {
             let bits = |r: &Vec<Option<f64>>| r.iter().map(|v| v.map(f64::to_bits)).collect::<Vec<_>>();
             assert_eq!(bits(x), bits(y), "{name}");
         }
