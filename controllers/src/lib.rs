@@ -17,8 +17,12 @@ mod adaptive_laws;
 mod adaptive_smc;
 mod bound_estimator;
 mod gains;
+mod integral_surface;
+mod reaching;
 mod regressor;
 mod smc;
+mod super_twisting;
+mod terminal_surface;
 
 pub use adaptive_laws::{
     ErrorBoundLaw, ErrorBoundSignal, InputBoundLaw, InputBoundSignal, Modification, WeightLaw, WeightSignal,
@@ -29,3 +33,7 @@ pub use bound_estimator::{BoundEstimator, BoundTerm, InputBoundEstimator, NoBoun
 pub use gains::SmcGains;
 pub use regressor::{FnRegressor, Regressor, SquaredStates};
 pub use smc::{SmcController, SmcTerms};
+pub use integral_surface::IntegralSurface;
+pub use reaching::{Exponential, PowerRate, ReachingLaw, Tanh};
+pub use super_twisting::{SuperTwistingController, SuperTwistingGains, signed_sqrt};
+pub use terminal_surface::NonsingularTerminalSurface;
