@@ -177,9 +177,18 @@ mod tests {
     #[test]
     fn bounds_are_checked_with_names() {
         let c = Vector2::new(1.0, 1.0);
-        assert_eq!(IntegralSurface::new(c, Vector2::new(1.0, 0.0)).unwrap_err().name, "k[2]");
-        assert_eq!(IntegralSurface::new(c, Vector2::new(f64::NAN, 1.0)).unwrap_err().name, "k[1]");
-        assert_eq!(IntegralSurface::new(Vector2::new(1.0, -1.0), c).unwrap_err().name, "c[2]");
+        assert_eq!(
+            IntegralSurface::new(c, Vector2::new(1.0, 0.0)).unwrap_err().name,
+            "k[2]"
+        );
+        assert_eq!(
+            IntegralSurface::new(c, Vector2::new(f64::NAN, 1.0)).unwrap_err().name,
+            "k[1]"
+        );
+        assert_eq!(
+            IntegralSurface::new(Vector2::new(1.0, -1.0), c).unwrap_err().name,
+            "c[2]"
+        );
         // n = 3: s^3 + s^2 + s + 2 is not Hurwitz (k = [2, 1, 1]).
         let e = IntegralSurface::new(
             dobc_core::nalgebra::Vector3::new(2.0, 3.0, 1.0),
@@ -191,7 +200,10 @@ mod tests {
         let s = IntegralSurface::with_nominal_pole(c, 2.0).unwrap();
         // (s + 2)^2 = s^2 + 4 s + 4 → k = [4, 4].
         assert_eq!(*s.nominal_gains(), Vector2::new(4.0, 4.0));
-        assert_eq!(s.to_scalar::<f32>().unwrap().nominal_gains(), &Vector2::new(4.0_f32, 4.0));
+        assert_eq!(
+            s.to_scalar::<f32>().unwrap().nominal_gains(),
+            &Vector2::new(4.0_f32, 4.0)
+        );
     }
 
     #[test]

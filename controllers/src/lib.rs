@@ -31,9 +31,9 @@ pub use adaptive_laws::{
 pub use adaptive_smc::AdaptiveSmcController;
 pub use bound_estimator::{BoundEstimator, BoundTerm, InputBoundEstimator, NoBoundEstimator};
 pub use gains::SmcGains;
-pub use regressor::{FnRegressor, Regressor, SquaredStates};
-pub use smc::{SmcController, SmcTerms};
 pub use integral_surface::IntegralSurface;
 pub use reaching::{Exponential, PowerRate, ReachingLaw, Tanh};
+pub use regressor::{FnRegressor, Regressor, SquaredStates};
+pub use smc::{SmcController, SmcTerms};
 pub use super_twisting::{SuperTwistingController, SuperTwistingGains, signed_sqrt};
 pub use terminal_surface::NonsingularTerminalSurface;

@@ -181,7 +181,11 @@ mod tests {
         assert_eq!(SuperTwistingGains::new(0.0, 1.0).unwrap_err().name, "k1");
         assert_eq!(SuperTwistingGains::new(1.0, -1.0).unwrap_err().name, "k2");
         assert_eq!(
-            SuperTwistingGains::new(1.0, 1.0).unwrap().with_min_gain(0.0).unwrap_err().name,
+            SuperTwistingGains::new(1.0, 1.0)
+                .unwrap()
+                .with_min_gain(0.0)
+                .unwrap_err()
+                .name,
             "min_gain"
         );
     }
@@ -215,7 +219,10 @@ mod tests {
         assert!((sigma_dot - sta).abs() < 1e-14, "{sigma_dot} vs {sta}");
         assert_eq!(a.state_rate.0[0], -5.0);
         // Without observer: no compensation.
-        let none = ControllerInput { estimate: None, ..input };
+        let none = ControllerInput {
+            estimate: None,
+            ..input
+        };
         let b = c.control(&none, &state).unwrap();
         assert!((b.u - (a.u + 0.2 / 1.25)).abs() < 1e-14);
         assert_eq!(signed_sqrt(-4.0), -2.0);

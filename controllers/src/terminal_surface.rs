@@ -197,7 +197,9 @@ mod tests {
         assert!((fd - model).abs() < 1e-7, "fd {fd} vs {model}");
         // At e2 = 0: ρ = 0 and a finite.
         let x0 = Vector2::new(0.5, r.state[1]);
-        let k0 = s.evaluate(0.0, &x0, &r, &CompanionTerms::new(x0, f_n, b, g), &()).unwrap();
+        let k0 = s
+            .evaluate(0.0, &x0, &r, &CompanionTerms::new(x0, f_n, b, g), &())
+            .unwrap();
         assert_eq!(k0.scale, 0.0);
         assert!(k0.drift.is_finite());
         assert_eq!(k0.drift, f_n - r.rate[1]);

@@ -88,7 +88,10 @@ mod tests {
                 (Switching::Sign, ReachingLaw::Sign),
                 (Switching::Saturation(sat), ReachingLaw::Saturation(sat)),
             ] {
-                assert_eq!(core.reaching(1.0_f64, sigma).to_bits(), ours.reaching(1.0_f64, sigma).to_bits());
+                assert_eq!(
+                    core.reaching(1.0_f64, sigma).to_bits(),
+                    ours.reaching(1.0_f64, sigma).to_bits()
+                );
                 assert_eq!(core.switch(sigma).to_bits(), ours.switch(sigma).to_bits());
                 assert_eq!(ReachingLaw::from(core), ours);
             }
