@@ -2,6 +2,7 @@
 
 use crate::ScenarioError;
 use crate::spec::*;
+use dobc_controllers::{Exponential, PowerRate, ReachingLaw, Tanh};
 use dobc_core::nalgebra::SVector;
 use dobc_core::{
     ConstantReference, Disturbance, InputUncertainty, ModelError, ParameterError, Reference, ReferencePoint,
@@ -257,12 +258,20 @@ impl<T: Scalar> Reference<T, N> for SpecReference<T> {
     }
 }
 
-/// The switching law of the spec.
-pub fn switching<T: Scalar>(key: &str, spec: &SwitchingSpec) -> Result<Switching<T>, ScenarioError> {
+/// The switching or reaching law of the spec, naming `key` on a bad value.
+pub fn switching<T: Scalar>(key: &str, spec: &SwitchingSpec) -> Result<ReachingLaw<T>, ScenarioError> {
+    let err = |e| ScenarioError::parameter(key, e);
     Ok(match *spec {
-        SwitchingSpec::Sign => Switching::Sign,
-        SwitchingSpec::Saturation { phi } => {
-            Switching::Saturation(Saturation::new(lit(phi)).map_err(|e| ScenarioError::parameter(key, e))?)
+        SwitchingSpec::Sign => ReachingLaw::Sign,
+        SwitchingSpec::Saturation { phi } => ReachingLaw::Saturation(Saturation::new(lit(phi)).map_err(err)?),
+        SwitchingSpec::Tanh { phi } => ReachingLaw::Tanh(Tanh::new(lit(phi)).map_err(err)?),
+        SwitchingSpec::PowerRate { alpha } => ReachingLaw::PowerRate(PowerRate::new(lit(alpha)).map_err(err)?),
+        SwitchingSpec::Exponential { k, phi } => {
+            let inner = match phi {
+                None => Switching::Sign,
+                Some(phi) => Switching::Saturation(Saturation::new(lit(phi)).map_err(err)?),
+            };
+            ReachingLaw::Exponential(Exponential::new(lit(k), inner).map_err(err)?)
         }
     })
 }

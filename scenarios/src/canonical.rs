@@ -16,7 +16,9 @@ pub const CANONICAL_NAMES: &[&str] = &[
     "gyro-adaptive",
 ];
 
-/// The canonical scenario called `name`, if there is one.
+/// The built-in scenario called `name`, if there is one: a canonical
+/// scenario ([`CANONICAL_NAMES`]) or a variant beyond the paper's controller
+/// ([`crate::VARIANT_NAMES`]).
 pub fn canonical(name: &str) -> Option<ScenarioSpec> {
     let s = match name {
         "pendulum-sign" => ScenarioSpec {
@@ -126,7 +128,7 @@ pub fn canonical(name: &str) -> Option<ScenarioSpec> {
             t_end: 20.0,
             integrator: rk4(),
         },
-        _ => return None,
+        _ => return crate::variants::variant(name),
     };
     Some(s)
 }

@@ -16,12 +16,14 @@ mod csv_sink;
 mod error;
 mod run;
 mod spec;
+mod variants;
 
 pub use adaptive::{SUPPORTED_NODE_COUNTS, SpecApproximator};
-pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference};
+pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference, switching as reaching_law};
 pub use canonical::{CANONICAL_NAMES, all_canonical, canonical};
 pub use config::{ConfigError, from_toml, load_toml_file, to_toml};
 pub use csv_sink::CsvSink;
 pub use error::{RunFailure, ScenarioError};
 pub use run::{LoopVisitor, RowSink, Summary, column_names, run, validate, with_closed_loop};
 pub use spec::*;
+pub use variants::VARIANT_NAMES;

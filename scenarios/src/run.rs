@@ -4,8 +4,9 @@ use crate::adaptive::{self, SpecApproximator};
 use crate::build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference, switching, vector};
 use crate::{ScenarioError, spec::*};
 use dobc_controllers::{
-    AdaptiveSmcController, ErrorBoundLaw, InputBoundEstimator, NoBoundEstimator, SmcController, SmcGains,
-    SquaredStates, WeightLaw,
+    AdaptiveSmcController, ErrorBoundLaw, InputBoundEstimator, IntegralSurface, NoBoundEstimator,
+    NonsingularTerminalSurface, ReachingLaw, SmcController, SmcGains, SquaredStates, SuperTwistingController,
+    SuperTwistingGains, WeightLaw,
 };
 use dobc_core::nalgebra::SVector;
 use dobc_core::{
@@ -152,6 +153,58 @@ impl<T: Scalar, V: LoopVisitor<T>> Parts<'_, T, V> {
                 let controller = smc::<T>(c, *eta, *kappa, sw, *min_gain)?;
                 Ok(self.finish(ClosedLoop::new(truth, observer, controller, reference)))
             }
+            ControllerSpec::Ism {
+                c,
+                nominal_gains,
+                eta,
+                kappa,
+                switching: sw,
+                min_gain,
+            } => {
+                let surface = IntegralSurface::new(
+                    vector::<T>("controller.c", c)?,
+                    vector::<T>("controller.nominal_gains", nominal_gains)?,
+                )
+                .map_err(|mut e| {
+                    if let Some(rest) = e.name.strip_prefix('k') {
+                        e.name = format!("nominal_gains{rest}");
+                    }
+                    ScenarioError::parameter("controller", e)
+                })?;
+                let controller = SmcController::new(
+                    surface,
+                    switching::<T>("controller.switching", sw)?,
+                    smc_gains::<T>(*eta, *kappa, *min_gain)?,
+                );
+                Ok(self.finish(ClosedLoop::new(truth, observer, controller, reference)))
+            }
+            ControllerSpec::Ntsm {
+                beta,
+                p,
+                q,
+                eta,
+                kappa,
+                switching: sw,
+                min_gain,
+            } => {
+                let surface = NonsingularTerminalSurface::new(lit::<T>(*beta), *p, *q)
+                    .map_err(|e| ScenarioError::parameter("controller", e))?;
+                let controller = SmcController::new(
+                    surface,
+                    switching::<T>("controller.switching", sw)?,
+                    smc_gains::<T>(*eta, *kappa, *min_gain)?,
+                );
+                Ok(self.finish(ClosedLoop::new(truth, observer, controller, reference)))
+            }
+            ControllerSpec::Sta { c, k1, k2, min_gain } => {
+                let err = |e| ScenarioError::parameter("controller", e);
+                let surface = LinearSurface::new(vector::<T>("controller.c", c)?).map_err(err)?;
+                let gains = SuperTwistingGains::new(lit::<T>(*k1), lit(*k2))
+                    .and_then(|g| g.with_min_gain(lit(*min_gain)))
+                    .map_err(err)?;
+                let controller = SuperTwistingController::new(surface, gains);
+                Ok(self.finish(ClosedLoop::new(truth, observer, controller, reference)))
+            }
             ControllerSpec::Adaptive {
                 c,
                 eta,
@@ -182,7 +235,7 @@ impl<T: Scalar, V: LoopVisitor<T>> Parts<'_, T, V> {
         truth: P,
         observer: O,
         reference: SpecReference<T>,
-        base: SmcController<LinearSurface<T, N>, dobc_core::Switching<T>, T>,
+        base: SmcController<LinearSurface<T, N>, ReachingLaw<T>, T>,
     ) -> Result<V::Output, ScenarioError> {
         let ControllerSpec::Adaptive {
             approximator,
@@ -234,6 +287,14 @@ impl<T: Scalar, V: LoopVisitor<T>> Parts<'_, T, V> {
     }
 }
 
+/// The gains of eq. (14), inside Theorem 1.
+fn smc_gains<T: Scalar>(eta: f64, kappa: f64, min_gain: f64) -> Result<SmcGains<T>, ScenarioError> {
+    SmcGains::new(lit(eta))
+        .and_then(|g| g.with_kappa(lit(kappa)))
+        .and_then(|g| g.with_min_gain(lit(min_gain)))
+        .map_err(|e| ScenarioError::parameter("controller", e))
+}
+
 /// The eq. (14) controller of the spec, with gains inside Theorem 1.
 fn smc<T: Scalar>(
     c: &[f64],
@@ -241,13 +302,10 @@ fn smc<T: Scalar>(
     kappa: f64,
     sw: &SwitchingSpec,
     min_gain: f64,
-) -> Result<SmcController<LinearSurface<T, N>, dobc_core::Switching<T>, T>, ScenarioError> {
-    let err = |e| ScenarioError::parameter("controller", e);
-    let surface = LinearSurface::new(vector::<T>("controller.c", c)?).map_err(err)?;
-    let gains = SmcGains::new(lit(eta))
-        .and_then(|g| g.with_kappa(lit(kappa)))
-        .and_then(|g| g.with_min_gain(lit(min_gain)))
-        .map_err(err)?;
+) -> Result<SmcController<LinearSurface<T, N>, ReachingLaw<T>, T>, ScenarioError> {
+    let surface =
+        LinearSurface::new(vector::<T>("controller.c", c)?).map_err(|e| ScenarioError::parameter("controller", e))?;
+    let gains = smc_gains::<T>(eta, kappa, min_gain)?;
     Ok(SmcController::new(
         surface,
         switching::<T>("controller.switching", sw)?,

@@ -172,6 +172,25 @@ pub enum SwitchingSpec {
         /// Boundary-layer width φ.
         phi: f64,
     },
+    /// tanh(σ/φ): a smooth boundary layer.
+    Tanh {
+        /// Layer width φ.
+        phi: f64,
+    },
+    /// The power-rate reaching law r = η|σ|^α sign σ (Gao & Hung 1993).
+    PowerRate {
+        /// α in (0, 1).
+        alpha: f64,
+    },
+    /// The exponential reaching law r = η s(σ) + kσ (Gao & Hung 1993), s =
+    /// sign, or sat(σ/φ) when `phi` is given.
+    Exponential {
+        /// k > 0.
+        k: f64,
+        /// Boundary-layer width of s (absent: s = sign).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        phi: Option<f64>,
+    },
 }
 
 /// The controller.
@@ -191,6 +210,53 @@ pub enum ControllerSpec {
         kappa: f64,
         /// s(σ).
         switching: SwitchingSpec,
+        /// Threshold on |cᵀg1| below which control authority is lost.
+        min_gain: f64,
+    },
+    /// Eq. (14) on the integral sliding surface (Utkin & Shi 1996):
+    /// σ = cᵀ(x − x_d) + z, σ(0) = 0, with the nominal control of the
+    /// companion-form gains `nominal_gains`.
+    Ism {
+        /// Coefficients c of s0 = cᵀ(x − x_d) (eq. 2).
+        c: Vec<f64>,
+        /// k: s^n + k_n s^(n−1) + … + k_1 Hurwitz, the nominal error dynamics.
+        nominal_gains: Vec<f64>,
+        /// η > 0.
+        eta: f64,
+        /// κ ≥ 1/4.
+        kappa: f64,
+        /// s(σ) or the reaching law.
+        switching: SwitchingSpec,
+        /// Threshold on |cᵀg1| below which control authority is lost.
+        min_gain: f64,
+    },
+    /// Eq. (14) on the nonsingular terminal surface (Feng, Yu & Man 2002):
+    /// s = e1 + β⁻¹ e2^{p/q}.
+    Ntsm {
+        /// β > 0.
+        beta: f64,
+        /// p (odd).
+        p: u32,
+        /// q (odd), 1 < p/q < 2.
+        q: u32,
+        /// η > 0.
+        eta: f64,
+        /// κ ≥ 1/4.
+        kappa: f64,
+        /// s(σ) or the reaching law.
+        switching: SwitchingSpec,
+        /// Threshold on |g1_n| below which control authority is lost.
+        min_gain: f64,
+    },
+    /// The super-twisting controller (Levant 1993) on σ = cᵀ(x − x_d):
+    /// u = b⁻¹(−a − g d̂ − k1|σ|^{1/2} sign σ + v), v̇ = −k2 sign σ.
+    Sta {
+        /// Sliding-surface coefficients c (eq. 2).
+        c: Vec<f64>,
+        /// k1 > 0.
+        k1: f64,
+        /// k2 > 0.
+        k2: f64,
         /// Threshold on |cᵀg1| below which control authority is lost.
         min_gain: f64,
     },

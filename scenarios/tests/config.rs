@@ -4,7 +4,7 @@
 mod common;
 use common::Rows;
 
-use dobc_scenarios::{CANONICAL_NAMES, ScenarioSpec, canonical, from_toml, run, to_toml};
+use dobc_scenarios::{CANONICAL_NAMES, ScenarioSpec, VARIANT_NAMES, canonical, from_toml, run, to_toml};
 
 fn line_containing(text: &str, needle: &str) -> usize {
     text.lines().position(|l| l.contains(needle)).unwrap() + 1
@@ -12,7 +12,7 @@ fn line_containing(text: &str, needle: &str) -> usize {
 
 #[test]
 fn every_canonical_scenario_round_trips_to_the_identical_run() {
-    for name in CANONICAL_NAMES {
+    for name in CANONICAL_NAMES.iter().chain(VARIANT_NAMES) {
         let spec = canonical(name).unwrap();
         let text = to_toml(&spec).unwrap();
         let back = from_toml(&text).unwrap_or_else(|e| panic!("{name}: {e}\n{text}"));

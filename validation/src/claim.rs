@@ -263,7 +263,8 @@ impl<T: Scalar, const N: usize, OS, CS, W: SwitchingLaw<f64>> LyapunovFunction<T
         let Some(sigma) = at.sigma else {
             return Bound::NotClaimed;
         };
-        let reaching = -self.eta * sigma.value * self.switching.switch(sigma.value);
+        // −σ r(σ), r = η s(σ) for the constant-rate law (eq. 19).
+        let reaching = -sigma.value * self.switching.reaching(self.eta, sigma.value);
         match self.disturbance {
             DisturbanceClass::Constant => Bound::Decrease(reaching),
             DisturbanceClass::TimeVarying => Bound::InputToState(reaching + at.d_tilde().value.abs() * at.d.rate.abs()),

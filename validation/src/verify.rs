@@ -4,17 +4,17 @@
 use crate::claim::{DisturbanceClass, Theorem1};
 use crate::pointwise::{DEFAULT_RTOL, PointError};
 use crate::search::{SearchFailed, SearchPassed, deterministic_config, find_counterexample};
-use crate::strategies::{Region, loop_points, to_switching, to_vector};
+use crate::strategies::{Region, loop_points, to_vector};
 use crate::trajectory::{TrajectoryReport, TrajectorySettings, check_trajectory};
-use dobc_controllers::{SmcController, SmcGains};
+use dobc_controllers::{ReachingLaw, SmcController, SmcGains};
 use dobc_core::nalgebra::SVector;
 use dobc_core::{
     ClosedLoop, Controller, DisturbanceObserver, LinearSurface, LoopState, ParameterError, Reference, RunSettings,
-    Switching, TruePlant, lit,
+    Switching, ToScalar, TruePlant, lit,
 };
 use dobc_scenarios::{
     ControllerSpec, DisturbanceTerm, InputUncertaintySpec, IntegratorSpec, LoopVisitor, ModelErrorSpec, N,
-    ScenarioError, ScenarioSpec, SwitchingSpec, with_closed_loop,
+    ScenarioError, ScenarioSpec, with_closed_loop,
 };
 use num_dual::Dual64;
 use thiserror::Error;
@@ -101,7 +101,7 @@ struct Visit<'a> {
     c: SVector<f64, N>,
     eta: f64,
     kappa: f64,
-    switching: Switching<f64>,
+    switching: ReachingLaw<f64>,
     min_gain: f64,
     class: DisturbanceClass,
     d_hat0: f64,
@@ -133,7 +133,7 @@ impl LoopVisitor<Dual64> for Visit<'_> {
         .with_min_gain(lit(self.min_gain))?;
         let controller = SmcController::new(
             LinearSurface::new(to_vector::<Dual64, N>(&self.c))?,
-            to_switching::<Dual64>(&self.switching)?,
+            self.switching.to_scalar::<Dual64>()?,
             gains,
         );
         let lp = ClosedLoop::new(
@@ -162,10 +162,7 @@ impl LoopVisitor<Dual64> for Visit<'_> {
             "eta = {}, kappa = {}, s = {}{}",
             self.eta,
             self.kappa,
-            match self.switching {
-                Switching::Sign => "sign".to_string(),
-                Switching::Saturation(s) => format!("sat(sigma/{})", s.phi()),
-            },
+            describe_law(&self.switching),
             if inside {
                 ""
             } else {
@@ -174,7 +171,7 @@ impl LoopVisitor<Dual64> for Visit<'_> {
         );
         Ok(VerifyReport {
             name: self.name.to_string(),
-            claim: <Theorem1<Switching<f64>> as crate::LyapunovFunction<
+            claim: <Theorem1<ReachingLaw<f64>> as crate::LyapunovFunction<
                 Dual64,
                 LoopState<Dual64, N, O::State, ()>,
                 N,
@@ -238,10 +235,7 @@ pub fn verify_scenario(spec: &ScenarioSpec, options: &VerifyOptions) -> Result<V
     };
     let eta_used = options.eta.unwrap_or(*eta);
     let kappa_used = options.kappa.unwrap_or(*kappa);
-    let sw = match switching {
-        SwitchingSpec::Sign => Switching::Sign,
-        SwitchingSpec::Saturation { phi } => Switching::Saturation(dobc_core::Saturation::new(*phi)?),
-    };
+    let sw: ReachingLaw<f64> = dobc_scenarios::reaching_law("controller.switching", switching)?;
     let c_vec = crate::strategies::vector_from_slice::<N>("controller.c", c)?;
     // The scenario builder checks the theorem's gains; the design under test
     // is built by the visitor, so hand the builder admissible ones.
@@ -268,4 +262,22 @@ pub fn verify_scenario(spec: &ScenarioSpec, options: &VerifyOptions) -> Result<V
             options: *options,
         },
     )?
+}
+
+/// The switching or reaching law in words, for the report.
+pub(crate) fn describe_law(law: &ReachingLaw<f64>) -> String {
+    match law {
+        ReachingLaw::Sign => "sign".to_string(),
+        ReachingLaw::Saturation(s) => format!("sat(sigma/{})", s.phi()),
+        ReachingLaw::Tanh(s) => format!("tanh(sigma/{})", s.phi()),
+        ReachingLaw::PowerRate(s) => format!("power rate |sigma|^{} sign(sigma)", s.alpha()),
+        ReachingLaw::Exponential(s) => format!(
+            "exponential s(sigma) + {} sigma, s = {}",
+            s.k(),
+            match s.inner() {
+                Switching::Sign => "sign".to_string(),
+                Switching::Saturation(sat) => format!("sat(sigma/{})", sat.phi()),
+            }
+        ),
+    }
 }

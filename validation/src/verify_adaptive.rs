@@ -466,6 +466,12 @@ pub fn verify_adaptive_scenario(
     let sw = match switching {
         SwitchingSpec::Sign => Switching::Sign,
         SwitchingSpec::Saturation { phi } => Switching::Saturation(dobc_core::Saturation::new(*phi)?),
+        SwitchingSpec::Tanh { .. } | SwitchingSpec::PowerRate { .. } | SwitchingSpec::Exponential { .. } => {
+            return Err(VerifyError::NotApplicable {
+                name: spec.name.clone(),
+                reason: "Theorem 2's claim (eq. 29) is stated for s = sign or sat(sigma/phi)".into(),
+            });
+        }
     };
     let t_end = options.t_end.unwrap_or(spec.t_end);
     let mut build = spec.clone();
