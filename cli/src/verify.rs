@@ -8,6 +8,7 @@
 use dobc_scenarios::{CANONICAL_NAMES, ControllerSpec, canonical};
 use dobc_validation::{
     Failure, SearchFailed, VerifyError, VerifyOptions, VerifyReport, verify_adaptive_scenario, verify_scenario,
+    verify_super_twisting_scenario,
 };
 use std::process::ExitCode;
 
@@ -23,6 +24,13 @@ pub struct VerifyArgs {
     /// Build the controller with this η; η <= 0 lies outside Theorem 1.
     #[arg(long, allow_negative_numbers = true)]
     eta: Option<f64>,
+    /// Build the super-twisting controller with this k1.
+    #[arg(long, allow_negative_numbers = true)]
+    k1: Option<f64>,
+    /// Build the super-twisting controller with this k2; below
+    /// delta2 + 2 delta2^2/k1^2 (printed) the claim should fail.
+    #[arg(long, allow_negative_numbers = true)]
+    k2: Option<f64>,
     /// Override the horizon (s).
     #[arg(long)]
     t_end: Option<f64>,
@@ -48,9 +56,28 @@ pub fn main(args: &VerifyArgs) -> ExitCode {
         kappa: args.kappa,
         eta: args.eta,
         t_end: args.t_end,
+        k1: args.k1,
+        k2: args.k2,
         cases: args.cases,
         seed: args.seed,
     };
+    if matches!(spec.controller, ControllerSpec::Sta { .. }) {
+        // Moreno & Osorio's quadratic V, with the run's perturbation bound.
+        return match verify_super_twisting_scenario(&spec, &options) {
+            Ok(report) => {
+                print!("{report}");
+                verdict(report.holds())
+            }
+            Err(e @ VerifyError::NotApplicable { .. }) => {
+                eprintln!("{e}");
+                ExitCode::from(2)
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(2)
+            }
+        };
+    }
     if matches!(spec.controller, ControllerSpec::Adaptive { .. }) {
         // Theorem 2 (eq. 29) along the run; the verdict is the paper's claim.
         return match verify_adaptive_scenario(&spec, &options) {

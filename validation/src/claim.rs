@@ -75,6 +75,9 @@ pub struct PointSignals<const N: usize> {
     pub error_gain: Option<f64>,
     /// σ = cᵀ(x − x_d) (eq. 2) and σ̇; `None` without a sliding-mode controller.
     pub sigma: Option<Jet>,
+    /// V at the point (the sum of the claim's terms), for bounds stated in
+    /// V itself (the super-twisting claim's V̇ ≤ −γ V^{1/2}).
+    pub lyapunov: f64,
 }
 
 impl<const N: usize> PointSignals<N> {

@@ -26,6 +26,10 @@
 //!   renormalisation, the tangent carried in the dual parts.
 //! - **Scenarios** ([`verify_scenario`]): what `dobc verify NAME` prints.
 //!
+//! - **Super-twisting** ([`super_twisting`]): Moreno & Osorio's quadratic
+//!   Lyapunov function for the super-twisting controller, with the gain
+//!   condition for the observer's residual perturbation, and
+//!   [`verify_super_twisting_scenario`].
 //! - **Theorem 2** ([`theorem2`]): V of eq. (29) over the adaptive loop state,
 //!   as the paper states it and in the corrected input-to-state form that
 //!   accounts for the observer seeing l(Δf + g1Δu) (SPEC §5's open point);
@@ -38,10 +42,12 @@ pub mod design;
 mod pointwise;
 mod search;
 pub mod strategies;
+pub mod super_twisting;
 pub mod theorem2;
 mod trajectory;
 mod verify;
 mod verify_adaptive;
+mod verify_super_twisting;
 
 pub use claim::{Bound, ClaimError, DisturbanceClass, Jet, LyapunovFunction, PointSignals, Theorem1};
 pub use num_dual::Dual64;
@@ -57,6 +63,9 @@ pub use strategies::Region;
 pub use trajectory::{Chattering, Rise, TrajectoryReport, TrajectorySettings, WorstMargin, check_trajectory};
 pub use verify::{VerifyError, VerifyOptions, VerifyReport, verify_scenario};
 pub use verify_adaptive::{AdaptiveVerifyReport, verify_adaptive_scenario};
+pub use verify_super_twisting::{
+    SuperTwistingCounterexample, SuperTwistingPoint, SuperTwistingVerifyReport, verify_super_twisting_scenario,
+};
 
 /// Everything a downstream `proptest!` block needs.
 pub mod prelude {

@@ -212,6 +212,7 @@ where
         d_hat: o.d_hat.map(jet),
         error_gain: o.error_gain.map(|l| l.re),
         sigma: o.sigma.map(jet),
+        lyapunov: v,
     };
     let bound = claim.bound(&signals);
     let tolerance = rtol * (scale + bound.value().map_or(0.0, f64::abs)) + f64::MIN_POSITIVE;

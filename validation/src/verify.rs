@@ -29,6 +29,10 @@ pub struct VerifyOptions {
     pub eta: Option<f64>,
     /// Replace the horizon.
     pub t_end: Option<f64>,
+    /// Replace the super-twisting gain k1.
+    pub k1: Option<f64>,
+    /// Replace the super-twisting gain k2.
+    pub k2: Option<f64>,
     /// Points of the pointwise search.
     pub cases: u32,
     /// Seed of the pointwise search (reports are reproducible).
@@ -41,6 +45,8 @@ impl Default for VerifyOptions {
             kappa: None,
             eta: None,
             t_end: None,
+            k1: None,
+            k2: None,
             cases: 512,
             seed: 20100101,
         }

@@ -9,5 +9,6 @@ mod design;
 mod downstream;
 mod pointwise;
 mod scalar_conversion;
+mod super_twisting;
 mod theorem2;
 mod trajectory;
