@@ -30,6 +30,10 @@
 //!   Lyapunov function for the super-twisting controller, with the gain
 //!   condition for the observer's residual perturbation, and
 //!   [`verify_super_twisting_scenario`].
+//! - **Observer claims** ([`observer_error`]): the estimation-error
+//!   Lyapunov function V = eᵀPe of the ESO and the exosystem observers (P
+//!   from the Lyapunov equation of their error matrix), and σ
+//!   input-to-state stable in d̃ for eq. (14) without its κ term.
 //! - **Theorem 2** ([`theorem2`]): V of eq. (29) over the adaptive loop state,
 //!   as the paper states it and in the corrected input-to-state form that
 //!   accounts for the observer seeing l(Δf + g1Δu) (SPEC §5's open point);
@@ -39,6 +43,7 @@
 pub mod chaos;
 pub mod claim;
 pub mod design;
+pub mod observer_error;
 mod pointwise;
 mod search;
 pub mod strategies;

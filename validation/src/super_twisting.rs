@@ -151,7 +151,7 @@ impl SuperTwistingClaim {
     }
 }
 
-impl<T: Scalar, const N: usize, OS, SS> LyapunovFunction<T, LoopState<T, N, OS, (Vector1<T>, SS)>, N>
+impl<T: Scalar, const N: usize, OS> LyapunovFunction<T, LoopState<T, N, OS, (Vector1<T>, ())>, N>
     for SuperTwistingClaim
 {
     fn describe(&self) -> String {
@@ -170,7 +170,7 @@ impl<T: Scalar, const N: usize, OS, SS> LyapunovFunction<T, LoopState<T, N, OS, 
     fn terms(
         &self,
         _t: T,
-        state: &LoopState<T, N, OS, (Vector1<T>, SS)>,
+        state: &LoopState<T, N, OS, (Vector1<T>, ())>,
         signals: &LoopOutput<T, N>,
         out: &mut dyn FnMut(T),
     ) -> Result<(), ClaimError> {
@@ -189,10 +189,19 @@ impl<T: Scalar, const N: usize, OS, SS> LyapunovFunction<T, LoopState<T, N, OS, 
     }
 
     fn bound(&self, at: &PointSignals<N>) -> Bound {
-        if at.sigma.is_none() || self.perturbation(at).abs() > self.delta2 {
+        // v is the controller state's first component, and the surface has
+        // none: the last component of the flat loop state.
+        let (Some(sigma), Some(&v)) = (at.sigma, at.state.last()) else {
+            return Bound::NotClaimed;
+        };
+        if self.perturbation(at).abs() > self.delta2 {
             return Bound::NotClaimed;
         }
-        Bound::Decrease(-self.gamma() * at.lyapunov.max(0.0).sqrt())
+        let z1 = signed_sqrt(sigma.value);
+        let z2 = v + self.disturbance_gain * at.d_tilde().value;
+        let (p11, p12, p22) = self.p();
+        let lyapunov = p11 * z1 * z1 + 2.0 * p12 * z1 * z2 + p22 * z2 * z2;
+        Bound::Decrease(-self.gamma() * lyapunov.max(0.0).sqrt())
     }
 
     /// v̇ = −k2 sign σ is discontinuous on σ = 0.
