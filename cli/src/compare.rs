@@ -103,14 +103,19 @@ pub fn main(args: &CompareArgs) -> Result<(), String> {
                 known(c)
             );
         }
-        println!("  {:<12} {} — {}", "", row.observer_gains, known(&row.observer));
+        let observer_summary = OBSERVERS
+            .iter()
+            .find(|v| v.name == row.observer)
+            .map_or("the scenario's own observer", |v| v.summary);
+        println!("  {:<12} {} — {observer_summary}", "", row.observer_gains);
     }
     println!(
-        "records: {}/{}-*.csv; table: {}, {}; figures: compare-d-tilde, compare-e",
+        "records: {}/{}-*.csv; table: {}, {}; figures: compare-d-tilde, compare-e{}",
         args.out.display(),
         report.scenario,
         args.out.join("compare.md").display(),
-        args.out.join("compare.json").display()
+        args.out.join("compare.json").display(),
+        if args.controllers.is_empty() { "" } else { ", compare-u" }
     );
     Ok(())
 }

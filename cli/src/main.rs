@@ -16,7 +16,7 @@ mod compare;
 mod verify;
 
 use clap::{Parser, Subcommand};
-use dobc_scenarios::{CANONICAL_NAMES, CsvSink, ScenarioError, ScenarioSpec, Summary, canonical};
+use dobc_scenarios::{CANONICAL_NAMES, CsvSink, ScenarioError, ScenarioSpec, Summary, VARIANT_NAMES, canonical};
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::PathBuf;
@@ -86,7 +86,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::List => {
-            for name in CANONICAL_NAMES {
+            for name in CANONICAL_NAMES.iter().chain(VARIANT_NAMES) {
                 let spec = canonical(name).map(|s| s.description).unwrap_or_default();
                 println!("{name:<40} {spec}");
             }
@@ -187,7 +187,13 @@ fn load_spec(args: &RunArgs) -> Result<ScenarioSpec, String> {
         return dobc_scenarios::load_toml_file(path).map_err(|e| format!("{}: {e}", path.display()));
     }
     let name = args.name.as_deref().unwrap_or_default();
-    canonical(name).ok_or_else(|| format!("unknown scenario `{name}`; known: {}", CANONICAL_NAMES.join(", ")))
+    canonical(name).ok_or_else(|| {
+        format!(
+            "unknown scenario `{name}`; known: {}, {}",
+            CANONICAL_NAMES.join(", "),
+            VARIANT_NAMES.join(", ")
+        )
+    })
 }
 
 fn run(args: &RunArgs) -> Result<(), String> {

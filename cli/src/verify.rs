@@ -5,7 +5,7 @@
 //! Exit codes: 0 the claim holds, 1 it does not (a counterexample or a rise
 //! of V is printed), 2 no claim applies or the scenario cannot be built.
 
-use dobc_scenarios::{CANONICAL_NAMES, ControllerSpec, canonical};
+use dobc_scenarios::{CANONICAL_NAMES, ControllerSpec, VARIANT_NAMES, canonical};
 use dobc_validation::{
     Failure, SearchFailed, VerifyError, VerifyOptions, VerifyReport, verify_adaptive_scenario, verify_scenario,
     verify_super_twisting_scenario,
@@ -46,9 +46,10 @@ pub struct VerifyArgs {
 pub fn main(args: &VerifyArgs) -> ExitCode {
     let Some(spec) = canonical(&args.name) else {
         eprintln!(
-            "error: unknown scenario `{}`; known: {}",
+            "error: unknown scenario `{}`; known: {}, {}",
             args.name,
-            CANONICAL_NAMES.join(", ")
+            CANONICAL_NAMES.join(", "),
+            VARIANT_NAMES.join(", ")
         );
         return ExitCode::from(2);
     };

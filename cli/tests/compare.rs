@@ -18,7 +18,15 @@ fn writes_one_record_per_observer_and_the_tables() {
     let dir = std::env::temp_dir().join(format!("dobc-cli-compare-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let d = dir.to_str().unwrap();
-    let (code, text) = compare(&["pendulum-tracking", "--observers", "ndo,harmonic,sto", "--t-end", "6", "--out", d]);
+    let (code, text) = compare(&[
+        "pendulum-tracking",
+        "--observers",
+        "ndo,harmonic,sto",
+        "--t-end",
+        "6",
+        "--out",
+        d,
+    ]);
     assert_eq!(code, 0, "{text}");
     for o in ["ndo", "harmonic", "sto"] {
         assert!(dir.join(format!("pendulum-tracking-{o}.csv")).is_file(), "{o}: {text}");

@@ -346,7 +346,10 @@ fn ism(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
         k.push(binom * 2.0_f64.powi((n - j) as i32));
         binom = binom * (n - j) as f64 / (j + 1) as f64;
     }
-    let text = format!("c = {:?}, nominal gains {k:?} (poles at -2), eta = {}, sat(sigma/{})", d.c, d.eta, d.phi);
+    let text = format!(
+        "c = {:?}, nominal gains {k:?} (poles at -2), eta = {}, sat(sigma/{})",
+        d.c, d.eta, d.phi
+    );
     spec.controller = ControllerSpec::Ism {
         c: d.c,
         nominal_gains: k,
@@ -721,10 +724,11 @@ pub fn compare(options: &CompareOptions) -> Result<CompareReport, CompareError> 
             let result = dobc_scenarios::run::<f64, _>(&spec, 1, &mut sink);
             let Tee {
                 a: csv_sink,
-                b: Tee {
-                    a: metrics,
-                    b: Tee { a: trace, b: reach },
-                },
+                b:
+                    Tee {
+                        a: metrics,
+                        b: Tee { a: trace, b: reach },
+                    },
             } = sink;
             csv_sink.finish().map_err(io(&path))?;
             let outcome = match result {
@@ -832,7 +836,11 @@ fn draw(
             caption: "Controller comparison: control input u",
             x_label: "t (s)",
             y_label: "u (N)",
-            series: if with_u { series(Quantity::Column("u"), false) } else { &[] },
+            series: if with_u {
+                series(Quantity::Column("u"), false)
+            } else {
+                &[]
+            },
             legend: Legend::UpperRight,
         },
     ];

@@ -64,7 +64,14 @@ fn bench_observer<O: DisturbanceObserver<f64, 2> + Copy>(
     let terms = InvertedPendulum::<f64>::paper().terms(&x);
     let state = observer.initial_state(&x, 0.3);
     eval.bench_function(name, |b| {
-        b.iter(|| evaluate(black_box(&observer), black_box(&x), black_box(&terms), black_box(&state)))
+        b.iter(|| {
+            evaluate(
+                black_box(&observer),
+                black_box(&x),
+                black_box(&terms),
+                black_box(&state),
+            )
+        })
     });
 }
 
