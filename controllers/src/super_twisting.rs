@@ -225,6 +225,9 @@ mod tests {
         };
         let b = c.control(&none, &state).unwrap();
         assert!((b.u - (a.u + 0.2 / 1.25)).abs() < 1e-14);
+        // Rebuilt in f32, every bound checked again.
+        let c32 = c.to_scalar::<f32>().unwrap();
+        assert_eq!((c32.gains().k1(), c32.gains().k2()), (3.0_f32, 5.0));
         assert_eq!(signed_sqrt(-4.0), -2.0);
         assert_eq!(signed_sqrt(0.0), 0.0);
     }

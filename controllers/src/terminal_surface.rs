@@ -174,7 +174,14 @@ mod tests {
         // p/q = 7/3 > 2 and 3/5 < 1.
         assert_eq!(NonsingularTerminalSurface::new(1.0, 7, 3).unwrap_err().name, "p");
         assert_eq!(NonsingularTerminalSurface::new(1.0, 3, 5).unwrap_err().name, "p");
-        NonsingularTerminalSurface::new(1.0, 5, 3).unwrap();
+        let s = NonsingularTerminalSurface::new(1.0, 5, 3).unwrap();
+        assert_eq!(s.to_scalar::<f32>().unwrap().exponent(), (5, 3));
+        assert!(
+            NonsingularTerminalSurface::new(1e-60, 5, 3)
+                .unwrap()
+                .to_scalar::<f32>()
+                .is_err()
+        );
     }
 
     #[test]
