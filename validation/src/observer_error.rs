@@ -318,7 +318,7 @@ pub struct ObserverPoint<const N: usize, const M: usize> {
 }
 
 /// Points with t ∈ [0, t_max] and x in `region`'s box, and each zᵢ in
-/// [−z_half_width[i], z_half_width[i]] (shrinking towards 0).
+/// `[−z_half_width[i], z_half_width[i]]` (shrinking towards 0).
 pub fn observer_points<const N: usize, const M: usize>(
     region: &Region<N>,
     z_half_width: SVector<f64, M>,
