@@ -211,9 +211,13 @@ pub fn verify_scenario(spec: &ScenarioSpec, options: &VerifyOptions) -> Result<V
         min_gain,
     } = &spec.controller
     else {
-        return Err(not_applicable(
-            "it has no sliding-mode controller (open loop), so no Lyapunov claim is made",
-        ));
+        return Err(not_applicable(match spec.controller {
+            ControllerSpec::OpenLoop => "it has no sliding-mode controller (open loop), so no Lyapunov claim is made",
+            _ => {
+                "Theorem 1's check is implemented for eq. (14) on the linear surface (kind = \"smc\"); \
+                  the integral and terminal surfaces are not checked by `dobc verify`"
+            }
+        }));
     };
     if spec.truth.model_error != ModelErrorSpec::None || spec.truth.input_uncertainty != InputUncertaintySpec::None {
         return Err(not_applicable(
