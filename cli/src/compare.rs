@@ -1,12 +1,13 @@
-//! `dobc compare NAME --observers ndo,eso,… [--out DIR]`: one scenario with
-//! several observers, side by side (the study is `dobc_reproduce::compare`).
+//! `dobc compare NAME --observers ndo,eso,… [--controllers smc-sign,sta,…]
+//! [--out DIR]`: one scenario with several observers and/or controllers,
+//! side by side (the study is `dobc_reproduce::compare`).
 
 use crate::exit::Failure;
 use crate::outln;
 use crate::output::Out;
 use dobc_reproduce::Outcome;
 use dobc_reproduce::compare::{CONTROLLERS, CompareError, CompareOptions, OBSERVERS, compare};
-use dobc_scenarios::{CANONICAL_NAMES, STUDY_NAMES, canonical};
+use dobc_scenarios::{CANONICAL_NAMES, STUDY_NAMES, VARIANT_NAMES, canonical};
 use std::path::PathBuf;
 
 /// Arguments of `dobc compare`.
@@ -18,10 +19,14 @@ pub struct CompareArgs {
     /// Compare on the scenario described in this TOML file.
     #[arg(long, value_name = "FILE.toml")]
     config: Option<PathBuf>,
-    /// Observer variants, comma-separated (ndo, eso, harmonic, ho-ndo, sto, none).
-    #[arg(long, value_delimiter = ',', default_value = "ndo,eso,harmonic,ho-ndo,sto")]
+    /// Observer variants, comma-separated (ndo, eso, harmonic, ho-ndo, sto, none);
+    /// default ndo,eso,harmonic,ho-ndo,sto, or the scenario's own observer when
+    /// --controllers is given.
+    #[arg(long, value_delimiter = ',')]
     observers: Vec<String>,
-    /// Controller variants, comma-separated (default: the scenario's own controller).
+    /// Controller variants, comma-separated (scenario, smc-sign, smc-sat, smc-tanh,
+    /// smc-power-rate, smc-exponential, sta, ntsm, ism); default: the scenario's own
+    /// controller. With --observers too: every pair (a grid).
     #[arg(long, value_delimiter = ',')]
     controllers: Vec<String>,
     /// Output folder (created if missing).
@@ -42,9 +47,10 @@ pub fn main(args: &CompareArgs, out: &mut Out) -> Result<(), Failure> {
         }
         (None, Some(name)) => canonical(name).ok_or_else(|| {
             Failure::Usage(format!(
-                "unknown scenario `{name}`; known: {}, {}",
+                "unknown scenario `{name}`; known: {}, {}, {}",
                 CANONICAL_NAMES.join(", "),
-                STUDY_NAMES.join(", ")
+                STUDY_NAMES.join(", "),
+                VARIANT_NAMES.join(", ")
             ))
         })?,
         (None, None) => return Err(Failure::Usage("name a scenario or give --config".into())),
@@ -52,9 +58,14 @@ pub fn main(args: &CompareArgs, out: &mut Out) -> Result<(), Failure> {
     if let Some(t_end) = args.t_end {
         scenario.t_end = t_end;
     }
+    let observers = if args.observers.is_empty() && args.controllers.is_empty() {
+        ["ndo", "eso", "harmonic", "ho-ndo", "sto"].map(String::from).to_vec()
+    } else {
+        args.observers.clone()
+    };
     let options = CompareOptions {
         scenario,
-        observers: args.observers.clone(),
+        observers,
         controllers: args.controllers.clone(),
         out: args.out.clone(),
     };
@@ -95,15 +106,31 @@ pub fn main(args: &CompareArgs, out: &mut Out) -> Result<(), Failure> {
             row.max_abs_u,
             row.ns_per_step
         );
-        outln!(out, "  {:<12} {} — {}", "", row.observer_gains, known(&row.observer));
+        if let Some(c) = &row.controller {
+            outln!(
+                out,
+                "  {:<12} reach time {}  final |e| {:.4e}  {} — {}",
+                "",
+                opt(row.reach_time),
+                row.final_abs_e,
+                row.controller_gains.as_deref().unwrap_or("-"),
+                known(c)
+            );
+        }
+        let observer_summary = OBSERVERS
+            .iter()
+            .find(|v| v.name == row.observer)
+            .map_or("the scenario's own observer", |v| v.summary);
+        outln!(out, "  {:<12} {} — {observer_summary}", "", row.observer_gains);
     }
     outln!(
         out,
-        "records: {}/{}-*.csv; table: {}, {}; figures: compare-d-tilde, compare-e",
+        "records: {}/{}-*.csv; table: {}, {}; figures: compare-d-tilde, compare-e{}",
         args.out.display(),
         report.scenario,
         args.out.join("compare.md").display(),
-        args.out.join("compare.json").display()
+        args.out.join("compare.json").display(),
+        if args.controllers.is_empty() { "" } else { ", compare-u" }
     );
     Ok(())
 }

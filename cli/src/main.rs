@@ -34,7 +34,7 @@ mod verify;
 mod verify;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
-use dobc_scenarios::{CANONICAL_NAMES, ScenarioSpec, canonical};
+use dobc_scenarios::{CANONICAL_NAMES, ScenarioSpec, VARIANT_NAMES, canonical};
 use exit::Failure;
 use output::Out;
 use std::path::Path;
@@ -128,7 +128,7 @@ fn main() -> ExitCode {
 }
 
 fn list(out: &mut Out) {
-    for name in CANONICAL_NAMES {
+    for name in CANONICAL_NAMES.iter().chain(VARIANT_NAMES) {
         let spec = canonical(name).map(|s| s.description).unwrap_or_default();
         outln!(out, "{name:<40} {spec}");
     }
@@ -142,8 +142,9 @@ fn load_spec(name: Option<&str>, config: Option<&Path>, command: &str) -> Result
         }
         (Some(name), None) => canonical(name).ok_or_else(|| {
             Failure::Usage(format!(
-                "unknown scenario `{name}`; known: {} (or give a scenario file with --config FILE.toml)",
-                CANONICAL_NAMES.join(", ")
+                "unknown scenario `{name}`; known: {}, {} (or give a scenario file with --config FILE.toml)",
+                CANONICAL_NAMES.join(", "),
+                VARIANT_NAMES.join(", ")
             ))
         }),
         (None, None) => Err(Failure::Usage(format!(

@@ -13,7 +13,7 @@ use crate::output::Out;
 use dobc_scenarios::ControllerSpec;
 use dobc_validation::{
     Failure as SearchFailure, SearchFailed, VerifyError, VerifyOptions, VerifyReport, verify_adaptive_scenario,
-    verify_scenario,
+    verify_scenario, verify_super_twisting_scenario,
 };
 use std::path::PathBuf;
 
@@ -46,6 +46,13 @@ pub struct VerifyArgs {
     /// Build the controller with this eta; eta <= 0 lies outside Theorem 1.
     #[arg(long, allow_hyphen_values = true, value_parser = crate::number)]
     eta: Option<f64>,
+    /// Build the super-twisting controller with this k1.
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::number)]
+    k1: Option<f64>,
+    /// Build the super-twisting controller with this k2; below
+    /// delta2 + 2 delta2^2/k1^2 (printed) the claim should fail.
+    #[arg(long, allow_hyphen_values = true, value_parser = crate::number)]
+    k2: Option<f64>,
     /// Override the horizon (s).
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = crate::number)]
     t_end: Option<f64>,
@@ -85,10 +92,17 @@ pub fn main(args: &VerifyArgs, out: &mut Out) -> Result<(), Failure> {
         kappa: args.kappa,
         eta: args.eta,
         t_end: args.t_end,
+        k1: args.k1,
+        k2: args.k2,
         cases,
         seed: args.seed,
     };
-    let holds = if matches!(spec.controller, ControllerSpec::Adaptive { .. }) {
+    let holds = if matches!(spec.controller, ControllerSpec::Sta { .. }) {
+        // Moreno & Osorio's quadratic V, with the run's perturbation bound.
+        let report = verify_super_twisting_scenario(&spec, &options).map_err(verify_error)?;
+        out.text(format_args!("{report}"));
+        report.holds()
+    } else if matches!(spec.controller, ControllerSpec::Adaptive { .. }) {
         // Theorem 2 (eq. 29) along the run; the verdict is the paper's claim.
         let report = verify_adaptive_scenario(&spec, &options).map_err(verify_error)?;
         out.text(format_args!("{report}"));

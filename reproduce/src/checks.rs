@@ -746,7 +746,7 @@ mod tests {
             let spec = canonical(name).unwrap();
             let switching = match spec.controller {
                 ControllerSpec::Smc { switching, .. } | ControllerSpec::Adaptive { switching, .. } => switching,
-                ControllerSpec::OpenLoop => panic!("{name}: no sliding-mode controller"),
+                other => panic!("{name}: not the eq. (14)/(25) controller: {other:?}"),
             };
             assert_eq!(switching, SwitchingSpec::Saturation { phi: PHI }, "{name}");
         }

@@ -55,7 +55,9 @@ use crate::style::Dash;
 use crate::summary::num;
 use crate::trace::{Quantity, Trace};
 use crate::{Outcome, Tee};
-use dobc_scenarios::{CsvSink, DisturbanceTerm, ObserverSpec, ScenarioError, ScenarioSpec};
+use dobc_scenarios::{
+    ControllerSpec, CsvSink, DisturbanceTerm, ObserverSpec, RowSink, ScenarioError, ScenarioSpec, SwitchingSpec,
+};
 use serde::Serialize;
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -140,14 +142,239 @@ pub const OBSERVERS: &[Variant] = &[
 ];
 
 /// The controller variants, by name. `scenario` keeps the scenario's own
-/// controller; sliding-mode variants (sign, saturation, super-twisting, …)
-/// are added here as entries that rewrite `spec.controller`.
-pub const CONTROLLERS: &[Variant] = &[Variant {
+/// controller; every other entry rewrites `spec.controller` with the
+/// scenario's surface coefficients c, reaching gain η, κ, layer width φ and
+/// authority threshold when it has an eq. (14) or eq. (25) controller
+/// (otherwise c = [1, 1], η = 1, κ = 1/4, φ = 0.05; [`SmcDesign`]):
+///
+/// | variant | controller |
+/// |---|---|
+/// | `smc-sign` | eq. (14), σ = cᵀe, η sign σ |
+/// | `smc-sat` | eq. (14), η sat(σ/φ) (eq. 40) |
+/// | `smc-tanh` | eq. (14), η tanh(σ/φ) |
+/// | `smc-power-rate` | eq. (14), η\|σ\|^{1/2} sign σ (Gao & Hung 1993) |
+/// | `smc-exponential` | eq. (14), η sat(σ/φ) + 2σ (Gao & Hung 1993) |
+/// | `sta` | super-twisting (Levant 1993) on σ = cᵀe, k1 = 3, k2 = 4 (the gains `dobc verify pendulum-tracking-sta` checks) |
+/// | `ntsm` | eq. (14) on the nonsingular terminal surface (Feng, Yu & Man 2002), β = 2, p/q = 5/3, η sign s |
+/// | `ism` | eq. (14) on the integral surface (Utkin & Shi 1996) over c, nominal poles at −2, η sat(σ/φ) |
+///
+/// To add one, add an entry.
+pub const CONTROLLERS: &[Variant] = &[
+    Variant {
+        name: "scenario",
+        label: "scenario's controller",
+        summary: "the scenario's own controller",
+        apply: keep_controller,
+    },
+    Variant {
+        name: "smc-sign",
+        label: "SMC sign",
+        summary: "eq. (14) on sigma = c^T e, eta sign(sigma)",
+        apply: smc_sign,
+    },
+    Variant {
+        name: "smc-sat",
+        label: "SMC sat",
+        summary: "eq. (14), eta sat(sigma/phi) (eq. 40)",
+        apply: smc_sat,
+    },
+    Variant {
+        name: "smc-tanh",
+        label: "SMC tanh",
+        summary: "eq. (14), eta tanh(sigma/phi)",
+        apply: smc_tanh,
+    },
+    Variant {
+        name: "smc-power-rate",
+        label: "SMC power rate",
+        summary: "eq. (14), power-rate reaching eta |sigma|^(1/2) sign(sigma) (Gao & Hung 1993)",
+        apply: smc_power_rate,
+    },
+    Variant {
+        name: "smc-exponential",
+        label: "SMC exponential",
+        summary: "eq. (14), exponential reaching eta sat(sigma/phi) + 2 sigma (Gao & Hung 1993)",
+        apply: smc_exponential,
+    },
+    Variant {
+        name: "sta",
+        label: "super-twisting",
+        summary: "super-twisting controller (Levant 1993), k1 = 3, k2 = 4",
+        apply: sta,
+    },
+    Variant {
+        name: "ntsm",
+        label: "NTSM",
+        summary: "eq. (14) on the nonsingular terminal surface (Feng, Yu & Man 2002), beta = 2, p/q = 5/3, sign",
+        apply: ntsm,
+    },
+    Variant {
+        name: "ism",
+        label: "ISM",
+        summary: "eq. (14) on the integral sliding surface (Utkin & Shi 1996), nominal poles at -2, sat",
+        apply: ism,
+    },
+];
+
+/// The sliding-mode design the controller variants share, read from the
+/// scenario's own eq. (14) or eq. (25) controller.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SmcDesign {
+    /// Surface coefficients c.
+    pub c: Vec<f64>,
+    /// η.
+    pub eta: f64,
+    /// κ.
+    pub kappa: f64,
+    /// φ of the scenario's sat(σ/φ) (0.05 otherwise).
+    pub phi: f64,
+    /// The authority threshold.
+    pub min_gain: f64,
+}
+
+impl SmcDesign {
+    /// The design of `spec` (defaults c = [1, …, 1], η = 1, κ = 1/4,
+    /// φ = 0.05, 1e-2 without an eq. (14)/(25) controller).
+    pub fn of(spec: &ScenarioSpec) -> Self {
+        let phi_of = |sw: &SwitchingSpec| match *sw {
+            SwitchingSpec::Saturation { phi } | SwitchingSpec::Tanh { phi } => phi,
+            _ => 0.05,
+        };
+        match &spec.controller {
+            ControllerSpec::Smc {
+                c,
+                eta,
+                kappa,
+                switching,
+                min_gain,
+            }
+            | ControllerSpec::Adaptive {
+                c,
+                eta,
+                kappa,
+                switching,
+                min_gain,
+                ..
+            } => Self {
+                c: c.clone(),
+                eta: *eta,
+                kappa: *kappa,
+                phi: phi_of(switching),
+                min_gain: *min_gain,
+            },
+            _ => Self {
+                c: vec![1.0; spec.x0.len()],
+                eta: 1.0,
+                kappa: 0.25,
+                phi: 0.05,
+                min_gain: 1e-2,
+            },
+        }
+    }
+}
+
+fn with_switching(spec: &mut ScenarioSpec, switching: SwitchingSpec) -> Result<String, String> {
+    let d = SmcDesign::of(spec);
+    let text = format!("c = {:?}, eta = {}, {switching:?}", d.c, d.eta);
+    spec.controller = ControllerSpec::Smc {
+        c: d.c,
+        eta: d.eta,
+        kappa: d.kappa,
+        switching,
+        min_gain: d.min_gain,
+    };
+    Ok(text)
+}
+
+fn smc_sign(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
+    with_switching(spec, SwitchingSpec::Sign)
+}
+
+fn smc_sat(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
+    let phi = SmcDesign::of(spec).phi;
+    with_switching(spec, SwitchingSpec::Saturation { phi })
+}
+
+fn smc_tanh(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
+    let phi = SmcDesign::of(spec).phi;
+    with_switching(spec, SwitchingSpec::Tanh { phi })
+}
+
+fn smc_power_rate(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
+    with_switching(spec, SwitchingSpec::PowerRate { alpha: 0.5 })
+}
+
+fn smc_exponential(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
+    let phi = SmcDesign::of(spec).phi;
+    with_switching(spec, SwitchingSpec::Exponential { k: 2.0, phi: Some(phi) })
+}
+
+fn sta(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
+    let d = SmcDesign::of(spec);
+    let text = format!("c = {:?}, k1 = 3, k2 = 4", d.c);
+    spec.controller = ControllerSpec::Sta {
+        c: d.c,
+        k1: 3.0,
+        k2: 4.0,
+        min_gain: d.min_gain,
+    };
+    Ok(text)
+}
+
+fn ntsm(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
+    if spec.x0.len() != 2 {
+        return Err("the nonsingular terminal surface is for two states".into());
+    }
+    let d = SmcDesign::of(spec);
+    spec.controller = ControllerSpec::Ntsm {
+        beta: 2.0,
+        p: 5,
+        q: 3,
+        eta: d.eta,
+        kappa: d.kappa,
+        switching: SwitchingSpec::Sign,
+        min_gain: d.min_gain,
+    };
+    Ok(format!("beta = 2, p/q = 5/3, eta = {}, sign", d.eta))
+}
+
+fn ism(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
+    let d = SmcDesign::of(spec);
+    let n = d.c.len();
+    // (s + 2)^n: k_{j+1} = binom(n, j) 2^(n − j).
+    let mut k = Vec::with_capacity(n);
+    let mut binom = 1.0_f64;
+    for j in 0..n {
+        k.push(binom * 2.0_f64.powi((n - j) as i32));
+        binom = binom * (n - j) as f64 / (j + 1) as f64;
+    }
+    let text = format!(
+        "c = {:?}, nominal gains {k:?} (poles at -2), eta = {}, sat(sigma/{})",
+        d.c, d.eta, d.phi
+    );
+    spec.controller = ControllerSpec::Ism {
+        c: d.c,
+        nominal_gains: k,
+        eta: d.eta,
+        kappa: d.kappa,
+        switching: SwitchingSpec::Saturation { phi: d.phi },
+        min_gain: d.min_gain,
+    };
+    Ok(text)
+}
+
+/// The observer kept as the scenario has it (when only controllers are
+/// named).
+const KEEP_OBSERVER: Variant = Variant {
     name: "scenario",
-    label: "scenario's controller",
-    summary: "the scenario's own controller",
-    apply: keep_controller,
-}];
+    label: "scenario's observer",
+    summary: "the scenario's own observer",
+    apply: keep_observer,
+};
+
+fn keep_observer(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
+    Ok(format!("{:?}", spec.observer))
+}
 
 fn ndo(spec: &mut ScenarioSpec, d: &Design) -> Result<String, String> {
     let l = match &spec.observer {
@@ -329,7 +556,9 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> CompareError + '_ {
 pub struct CompareOptions {
     /// The scenario (its observer and controller sections are rewritten).
     pub scenario: ScenarioSpec,
-    /// Observer variant names ([`OBSERVERS`]).
+    /// Observer variant names ([`OBSERVERS`]); empty with controllers
+    /// named: the scenario's own observer, and file names
+    /// `NAME-CONTROLLER.csv` without an observer part.
     pub observers: Vec<String>,
     /// Controller variant names ([`CONTROLLERS`]); empty: the scenario's
     /// own controller, and file names without a controller part.
@@ -346,6 +575,9 @@ pub struct CompareRow {
     /// The controller variant (absent when none was named).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub controller: Option<String>,
+    /// The controller's gains, in words (absent when none was named).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub controller_gains: Option<String>,
     /// The observer's gains, in words.
     pub observer_gains: String,
     /// The record's file name.
@@ -362,6 +594,11 @@ pub struct CompareRow {
     pub tv_u: f64,
     /// max |u|.
     pub max_abs_u: f64,
+    /// The reaching time: the first recorded t at which σ = 0, σ changes
+    /// sign or |σ| ≤ [`REACH_BAND`] (`None` if it never does, or without σ).
+    pub reach_time: Option<f64>,
+    /// |e| at the last row, e = x1 − x1d.
+    pub final_abs_e: f64,
     /// max |e| over t ≥ 10 s.
     pub max_abs_e_late: Option<f64>,
     /// Wall-clock ns per RK4 step of an unrecorded run (machine-dependent).
@@ -425,11 +662,16 @@ fn time_per_step(spec: &ScenarioSpec) -> f64 {
 /// documentation.
 pub fn compare(options: &CompareOptions) -> Result<CompareReport, CompareError> {
     let base = &options.scenario;
-    let observers = resolve("observer", OBSERVERS, &options.observers)?;
+    let named_controllers = !options.controllers.is_empty();
+    let named_observers = !options.observers.is_empty() || !named_controllers;
+    let observers = if named_observers {
+        resolve("observer", OBSERVERS, &options.observers)?
+    } else {
+        vec![KEEP_OBSERVER]
+    };
     if observers.is_empty() {
         return Err(CompareError::NoVariants("observer"));
     }
-    let named_controllers = !options.controllers.is_empty();
     let controllers = if named_controllers {
         resolve("controller", CONTROLLERS, &options.controllers)?
     } else {
@@ -452,17 +694,15 @@ pub fn compare(options: &CompareOptions) -> Result<CompareReport, CompareError> 
                     message,
                 }
             };
-            (c.apply)(&mut spec, &design).map_err(fit("controller", c.name))?;
+            let controller_gains = (c.apply)(&mut spec, &design).map_err(fit("controller", c.name))?;
             let observer_gains = (o.apply)(&mut spec, &design).map_err(fit("observer", o.name))?;
-            let variant = if named_controllers {
-                format!("{}/{}", c.name, o.name)
-            } else {
-                o.name.to_string()
-            };
-            let stem = if named_controllers {
-                format!("{}-{}-{}", base.name, c.name, o.name)
-            } else {
-                format!("{}-{}", base.name, o.name)
+            let (variant, stem) = match (named_controllers, named_observers) {
+                (true, true) => (
+                    format!("{}/{}", c.name, o.name),
+                    format!("{}-{}-{}", base.name, c.name, o.name),
+                ),
+                (true, false) => (c.name.to_string(), format!("{}-{}", base.name, c.name)),
+                _ => (o.name.to_string(), format!("{}-{}", base.name, o.name)),
             };
             spec.name = stem.clone();
             dobc_scenarios::validate(&spec).map_err(|source| CompareError::Scenario {
@@ -477,13 +717,20 @@ pub fn compare(options: &CompareOptions) -> Result<CompareReport, CompareError> 
                 a: CsvSink::new(BufWriter::new(file)),
                 b: Tee {
                     a: MetricsSink::against(EstimateTarget::Lumped),
-                    b: Trace::new(spec.t_end, &FIGURE_CURVES),
+                    b: Tee {
+                        a: Trace::new(spec.t_end, &FIGURE_CURVES),
+                        b: ReachTime::default(),
+                    },
                 },
             };
             let result = dobc_scenarios::run::<f64, _>(&spec, 1, &mut sink);
             let Tee {
                 a: csv_sink,
-                b: Tee { a: metrics, b: trace },
+                b:
+                    Tee {
+                        a: metrics,
+                        b: Tee { a: trace, b: reach },
+                    },
             } = sink;
             csv_sink.finish().map_err(io(&path))?;
             let outcome = match result {
@@ -509,15 +756,16 @@ pub fn compare(options: &CompareOptions) -> Result<CompareReport, CompareError> 
             let m = metrics.metrics();
             let key = leak(stem);
             traces.insert(key.to_string(), trace);
-            let label = if named_controllers {
-                leak(format!("{}, {}", c.label, o.label))
-            } else {
-                o.label
+            let label = match (named_controllers, named_observers) {
+                (true, true) => leak(format!("{}, {}", c.label, o.label)),
+                (true, false) => c.label,
+                _ => o.label,
             };
             keys.push((key, label, !matches!(spec.observer, dobc_scenarios::ObserverSpec::None)));
             rows.push(CompareRow {
                 observer: o.name.to_string(),
                 controller: named_controllers.then(|| c.name.to_string()),
+                controller_gains: named_controllers.then_some(controller_gains),
                 observer_gains,
                 csv,
                 outcome,
@@ -526,6 +774,8 @@ pub fn compare(options: &CompareOptions) -> Result<CompareReport, CompareError> 
                 iae: m.iae,
                 tv_u: m.total_variation_u,
                 max_abs_u: m.max_abs_u,
+                reach_time: reach.time,
+                final_abs_e: m.final_abs_e,
                 max_abs_e_late: m.max_abs_e_steady,
                 ns_per_step: time_per_step(&spec),
             });
@@ -537,7 +787,7 @@ pub fn compare(options: &CompareOptions) -> Result<CompareReport, CompareError> 
         design,
         rows,
     };
-    draw(&keys, &traces, out)?;
+    draw(&keys, &traces, out, named_controllers)?;
     let md = out.join("compare.md");
     std::fs::write(&md, markdown(&report, base)).map_err(io(&md))?;
     let json = out.join("compare.json");
@@ -546,17 +796,19 @@ pub fn compare(options: &CompareOptions) -> Result<CompareReport, CompareError> 
 }
 
 /// The curves the overlay figures draw, kept by each run's trace.
-const FIGURE_CURVES: [(Quantity, Quantity); 2] = [
+const FIGURE_CURVES: [(Quantity, Quantity); 3] = [
     (Quantity::Column("t"), Quantity::Difference("d_lumped", "d_hat")),
     (Quantity::Column("t"), Quantity::Difference("x1", "x1_ref")),
+    (Quantity::Column("t"), Quantity::Column("u")),
 ];
 
-/// The two overlay figures: d̃ = D − d̂ and e = x1 − x1d of every run (the
-/// first only for the runs with an observer).
+/// The overlay figures: d̃ = D − d̂ (the runs with an observer) and
+/// e = x1 − x1d of every run, and u when controllers were named.
 fn draw(
     keys: &[(&'static str, &'static str, bool)],
     traces: &HashMap<String, Trace>,
     out: &Path,
+    with_u: bool,
 ) -> Result<(), CompareError> {
     const DASHES: [Dash; 4] = [Dash::Solid, Dash::Dashed, Dash::Dotted, Dash::DashDot];
     let series = |y: Quantity, with_estimate: bool| -> &'static [SeriesSpec] {
@@ -592,6 +844,19 @@ fn draw(
             x_label: "t (s)",
             y_label: "x_1 \u{2212} x_{1d} (rad)",
             series: series(Quantity::Difference("x1", "x1_ref"), false),
+            legend: Legend::UpperRight,
+        },
+        FigureSpec {
+            file: "compare-u",
+            paper_figure: None,
+            caption: "Controller comparison: control input u",
+            x_label: "t (s)",
+            y_label: "u (N)",
+            series: if with_u {
+                series(Quantity::Column("u"), false)
+            } else {
+                &[]
+            },
             legend: Legend::UpperRight,
         },
     ];
@@ -658,12 +923,82 @@ pub fn markdown(r: &CompareReport, scenario: &ScenarioSpec) -> String {
             row.ns_per_step
         );
     }
+    if r.rows.iter().any(|row| row.controller.is_some()) {
+        let _ = writeln!(
+            s,
+            "\n## Controllers\n\nReach time: the first t at which sigma = 0, changes sign or |sigma| <= {REACH_BAND:e} \
+             (0 for the integral surface, which starts on sigma = 0). TV(u) = sum |u(t_k) - u(t_k-1)| over the RK4 steps \
+             (the chattering index). final |e| at the last row.\n"
+        );
+        let _ = writeln!(
+            s,
+            "| controller | observer | gains | reach time (s) | IAE | TV(u) | max \\|u\\| | final \\|e\\| | outcome |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
+        for row in &r.rows {
+            let outcome = match &row.outcome {
+                Outcome::Completed => "completed".to_string(),
+                Outcome::Failed { t, .. } => format!("failed at t = {t:.3} s"),
+            };
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {outcome} |",
+                row.controller.as_deref().unwrap_or("scenario"),
+                row.observer,
+                row.controller_gains.as_deref().unwrap_or("-"),
+                num(row.reach_time),
+                num(Some(row.iae)),
+                num(Some(row.tv_u)),
+                num(Some(row.max_abs_u)),
+                num(Some(row.final_abs_e)),
+            );
+        }
+    }
     for row in &r.rows {
         if let Outcome::Failed { error, .. } = &row.outcome {
-            let _ = writeln!(s, "\n- {}: {error}", row.observer);
+            let who = match &row.controller {
+                Some(c) => format!("{c} / {}", row.observer),
+                None => row.observer.clone(),
+            };
+            let _ = writeln!(s, "\n- {who}: {error}");
         }
     }
     s
+}
+
+/// The band on |σ| that counts as reaching the surface in
+/// [`CompareRow::reach_time`] (besides σ = 0 or a sign change).
+pub const REACH_BAND: f64 = 1e-3;
+
+/// A [`RowSink`] that finds the reaching time in the `sigma` column.
+#[derive(Debug, Default)]
+struct ReachTime {
+    columns: Option<(usize, usize)>,
+    previous: Option<f64>,
+    time: Option<f64>,
+}
+
+impl RowSink for ReachTime {
+    fn columns(&mut self, names: &[String]) -> std::io::Result<()> {
+        let t = names.iter().position(|n| n == "t");
+        let sigma = names.iter().position(|n| n == "sigma");
+        self.columns = t.zip(sigma);
+        Ok(())
+    }
+    fn row(&mut self, values: &[Option<f64>]) -> std::io::Result<()> {
+        let (Some((it, is)), None) = (self.columns, self.time) else {
+            return Ok(());
+        };
+        let (Some(t), Some(sigma)) = (values[it], values[is]) else {
+            return Ok(());
+        };
+        let crossed = self.previous.is_some_and(|p| p * sigma <= 0.0);
+        if sigma.abs() <= REACH_BAND || crossed {
+            self.time = Some(t);
+        }
+        self.previous = Some(sigma);
+        Ok(())
+    }
 }
 
 #[cfg(test)]

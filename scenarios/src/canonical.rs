@@ -21,8 +21,9 @@ pub const CANONICAL_NAMES: &[&str] = &[
 /// `dobc reproduce` or of the canonical records.
 pub const STUDY_NAMES: &[&str] = &["pendulum-ramp-disturbance"];
 
-/// The canonical scenario (or study scenario, [`STUDY_NAMES`]) called
-/// `name`, if there is one.
+/// The built-in scenario called `name`, if there is one: a canonical
+/// scenario ([`CANONICAL_NAMES`]), a study scenario ([`STUDY_NAMES`]) or a
+/// controller variant ([`crate::VARIANT_NAMES`]).
 pub fn canonical(name: &str) -> Option<ScenarioSpec> {
     let s = match name {
         "pendulum-sign" => ScenarioSpec {
@@ -146,7 +147,7 @@ pub fn canonical(name: &str) -> Option<ScenarioSpec> {
             t_end: 20.0,
             integrator: rk4(),
         },
-        _ => return None,
+        _ => return crate::variants::variant(name),
     };
     Some(s)
 }

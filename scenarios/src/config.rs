@@ -99,9 +99,10 @@ const COMMENTS: &[(&str, &str, &str)] = &[
     (
         "truth.disturbance",
         "kind",
-        "one term of d(t, x): \"constant\" | \"sinusoid\" | \"sine-of-state-product\" | \"gyro-forcing\"",
+        "one term of d(t, x): \"constant\" | \"ramp\" | \"sinusoid\" | \"sine-of-state-product\" | \"gyro-forcing\"",
     ),
     ("truth.disturbance", "value", "d = value (units of the input)"),
+    ("truth.disturbance", "slope", "d = slope t (units of the input per s)"),
     ("truth.disturbance", "amplitude", "amplitude (units of the input)"),
     ("truth.disturbance", "omega", "angular frequency (rad/s)"),
     ("truth.disturbance", "phase", "phase (rad)"),
@@ -120,12 +121,64 @@ const COMMENTS: &[(&str, &str, &str)] = &[
         "Delta u = a cos(t) x1^2 + b sin(t) x2^2: a",
     ),
     ("truth.input_uncertainty", "b", "b"),
-    ("observer", "kind", "\"none\" | \"ndo\" (eqs. 9-12, p(x) = l . x)"),
+    (
+        "observer",
+        "kind",
+        "\"none\" | \"ndo\" (eqs. 9-12, p(x) = l . x) | \"eso\" | \"harmonic\" | \"ho-ndo\" | \"sto\"",
+    ),
+    (
+        "observer",
+        "bandwidth",
+        "ESO bandwidth omega0 > 0: both error poles at -omega0 (rad/s)",
+    ),
+    (
+        "observer",
+        "constant",
+        "whether the disturbance model has a constant part",
+    ),
+    (
+        "observer",
+        "omegas",
+        "known disturbance frequencies, distinct and > 0 (rad/s)",
+    ),
+    (
+        "observer",
+        "poles",
+        "eigenvalues of the observer error matrix, real and < 0 (1/s)",
+    ),
+    (
+        "observer",
+        "channel_gain",
+        "disturbance gain g the poles are placed for",
+    ),
+    (
+        "observer",
+        "rate_bound",
+        "L >= |d(g d)/dt|, bound on the lumped disturbance's rate",
+    ),
     ("observer", "l", "observer gain l; lambda(x) = l . g2(x) must stay > 0"),
     (
         "controller",
         "kind",
-        "\"open-loop\" | \"smc\" (eq. 14) | \"adaptive\" (eq. 25)",
+        "\"open-loop\" | \"smc\" (eq. 14) | \"adaptive\" (eq. 25) | \"sta\" | \"ntsm\" | \"ism\"",
+    ),
+    (
+        "controller",
+        "k1",
+        "super-twisting gain k1 > 0 on |sigma|^(1/2) sign(sigma)",
+    ),
+    ("controller", "k2", "super-twisting integral gain k2 > 0"),
+    (
+        "controller",
+        "beta",
+        "terminal surface sigma = e1 + e2^(p/q) / beta: beta > 0",
+    ),
+    ("controller", "p", "odd whole number, q < p < 2q"),
+    ("controller", "q", "odd whole number"),
+    (
+        "controller",
+        "nominal_gains",
+        "integral surface: the nominal state feedback's gains",
     ),
     (
         "controller",
@@ -139,11 +192,21 @@ const COMMENTS: &[(&str, &str, &str)] = &[
         "min_gain",
         "|c . g1(x)| below this is lost control authority",
     ),
-    ("controller.switching", "kind", "\"sign\" | \"saturation\" (eq. 40)"),
+    (
+        "controller.switching",
+        "kind",
+        "\"sign\" | \"saturation\" (eq. 40) | \"tanh\" | \"power-rate\" | \"exponential\"",
+    ),
+    ("controller.switching", "alpha", "power-rate exponent, 0 < alpha < 1"),
+    (
+        "controller.switching",
+        "k",
+        "exponential reaching: proportional gain k > 0",
+    ),
     (
         "controller.switching",
         "phi",
-        "boundary-layer width phi of sat(sigma/phi) (units of sigma)",
+        "boundary-layer width phi > 0 of sat(sigma/phi) or tanh(sigma/phi) (units of sigma)",
     ),
     (
         "controller.approximator",

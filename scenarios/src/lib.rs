@@ -20,10 +20,11 @@ mod record_name;
 mod run;
 mod run_status;
 mod spec;
+mod variants;
 
 pub use adaptive::{SUPPORTED_NODE_COUNTS, SpecApproximator};
 pub use atomic_output::{AtomicFile, StagingDir, discard_unfinished, write_atomically};
-pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference};
+pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference, switching as reaching_law};
 pub use canonical::{CANONICAL_NAMES, STUDY_NAMES, all_canonical, canonical};
 pub use config::{ConfigError, from_toml, load_toml_file, to_toml};
 pub use csv_sink::CsvSink;
@@ -33,3 +34,4 @@ pub use record_name::{MAX_NAME_BYTES, check_record_name};
 pub use run::{LoopVisitor, RowSink, Summary, column_names, run, validate, with_closed_loop};
 pub use run_status::{RunOutcome, RunStatus};
 pub use spec::*;
+pub use variants::VARIANT_NAMES;

@@ -76,7 +76,11 @@ fn defaults_may_be_left_out() {
         channel_gain: 1.0,
     }))
     .unwrap();
-    let short = text.replace("channel_gain = 1.0\n", "");
+    let short: String = text
+        .lines()
+        .filter(|l| !l.starts_with("channel_gain = 1.0"))
+        .map(|l| format!("{l}\n"))
+        .collect();
     assert_ne!(short, text);
     assert!(from_toml(&short).is_ok());
 }

@@ -26,6 +26,10 @@
 //!   renormalisation, the tangent carried in the dual parts.
 //! - **Scenarios** ([`verify_scenario`]): what `dobc verify NAME` prints.
 //!
+//! - **Super-twisting** ([`super_twisting`]): Moreno & Osorio's quadratic
+//!   Lyapunov function for the super-twisting controller, with the gain
+//!   condition for the observer's residual perturbation, and
+//!   [`verify_super_twisting_scenario`].
 //! - **Observer claims** ([`observer_error`]): the estimation-error
 //!   Lyapunov function V = eᵀPe of the ESO and the exosystem observers (P
 //!   from the Lyapunov equation of their error matrix), and σ
@@ -43,10 +47,12 @@ pub mod observer_error;
 mod pointwise;
 mod search;
 pub mod strategies;
+pub mod super_twisting;
 pub mod theorem2;
 mod trajectory;
 mod verify;
 mod verify_adaptive;
+mod verify_super_twisting;
 
 pub use claim::{Bound, ClaimError, DisturbanceClass, Jet, LyapunovFunction, PointSignals, Theorem1};
 pub use num_dual::Dual64;
@@ -62,6 +68,9 @@ pub use strategies::Region;
 pub use trajectory::{Chattering, Rise, TrajectoryReport, TrajectorySettings, WorstMargin, check_trajectory};
 pub use verify::{VerifyError, VerifyOptions, VerifyReport, verify_scenario};
 pub use verify_adaptive::{AdaptiveVerifyReport, verify_adaptive_scenario};
+pub use verify_super_twisting::{
+    SuperTwistingCounterexample, SuperTwistingPoint, SuperTwistingVerifyReport, verify_super_twisting_scenario,
+};
 
 /// Everything a downstream `proptest!` block needs.
 pub mod prelude {

@@ -11,5 +11,6 @@ mod fuzz;
 mod observer_error;
 mod pointwise;
 mod scalar_conversion;
+mod super_twisting;
 mod theorem2;
 mod trajectory;
