@@ -42,15 +42,42 @@ pub const WARN_RECORD_BYTES: f64 = 1e9;
 const BYTES_PER_FIELD: f64 = 16.0;
 
 /// The integration steps a spec needs: exact for RK4, the fewest possible
-/// for the adaptive integrator. Bad values give 0 (they are refused by the
-/// validation that follows, with their own message).
+/// for the adaptive integrator. In the sampled-data loop the plant is
+/// integrated sample by sample, so this is the samples times the steps a
+/// sample (RK4: ⌈Ts/dt⌉ substeps; adaptive: at least ⌈Ts/h_max⌉). Bad
+/// values give 0 (they are refused by the validation that follows, with
+/// their own message).
 pub fn estimated_steps(spec: &ScenarioSpec) -> f64 {
-    let h = match spec.integrator {
+    let h = step_bound(spec);
+    let steps = match &spec.sampling {
+        None => (spec.t_end / h).ceil(),
+        Some(s) => estimated_samples(spec) * (s.period / h).ceil().max(1.0),
+    };
+    if steps.is_finite() && steps > 0.0 { steps } else { 0.0 }
+}
+
+/// The RK4 step, or the adaptive integrator's largest.
+fn step_bound(spec: &ScenarioSpec) -> f64 {
+    match spec.integrator {
         IntegratorSpec::Rk4 { dt } => dt,
         IntegratorSpec::DormandPrince45 { h_max, .. } | IntegratorSpec::Dop853 { h_max, .. } => h_max,
-    };
-    let steps = (spec.t_end / h).ceil();
-    if steps.is_finite() && steps > 0.0 { steps } else { 0.0 }
+    }
+}
+
+/// The samples of a sampled-data run (⌈t_end/Ts⌉), 0 for a bad value.
+fn estimated_samples(spec: &ScenarioSpec) -> f64 {
+    let Some(s) = &spec.sampling else { return 0.0 };
+    let n = (spec.t_end / s.period).ceil();
+    if n.is_finite() && n > 0.0 { n } else { 0.0 }
+}
+
+/// The rows of the record before `--record-every`: one per integration step,
+/// or one per sample in the sampled-data loop.
+pub fn estimated_rows(spec: &ScenarioSpec) -> f64 {
+    match spec.sampling {
+        None => estimated_steps(spec),
+        Some(_) => estimated_samples(spec),
+    }
 }
 
 /// The columns of the spec's record: those of
@@ -59,10 +86,16 @@ pub fn estimated_steps(spec: &ScenarioSpec) -> f64 {
 pub fn estimated_columns(spec: &ScenarioSpec) -> usize {
     let n = spec.x0.len().max(1);
     let base = dobc_scenarios::column_names(n, &[]).len();
-    match &spec.controller {
-        ControllerSpec::Adaptive { bound_estimator, .. } => base + 2 + if bound_estimator.is_some() { n } else { 0 },
-        _ => base,
-    }
+    let sampled = if spec.sampling.is_some() {
+        dobc_scenarios::sampled_column_names(n).len()
+    } else {
+        0
+    };
+    sampled
+        + match &spec.controller {
+            ControllerSpec::Adaptive { bound_estimator, .. } => base + 2 + if bound_estimator.is_some() { n } else { 0 },
+            _ => base,
+        }
 }
 
 /// Refuses more than `max_steps` steps, naming the estimate and `flag`.
@@ -75,9 +108,15 @@ pub fn check_steps(spec: &ScenarioSpec, max_steps: u64, flag: &str) -> Result<f6
             spec.name,
             spec.t_end,
             format_count(steps),
-            match spec.integrator {
-                IntegratorSpec::Rk4 { dt } => format!(" at dt = {dt:e} s"),
-                IntegratorSpec::DormandPrince45 { h_max, .. } | IntegratorSpec::Dop853 { h_max, .. } => {
+            match (spec.integrator.clone(), &spec.sampling) {
+                (IntegratorSpec::Rk4 { dt }, None) => format!(" at dt = {dt:e} s"),
+                (IntegratorSpec::Rk4 { dt }, Some(s)) => format!(
+                    " ({} samples of Ts = {:e} s, each in {} RK4 substeps of at most dt = {dt:e} s)",
+                    format_count(estimated_samples(spec)),
+                    s.period,
+                    format_count((s.period / dt).ceil().max(1.0))
+                ),
+                (IntegratorSpec::DormandPrince45 { h_max, .. } | IntegratorSpec::Dop853 { h_max, .. }, _) => {
                     format!(" at least (h_max = {h_max:e} s)")
                 }
             },
@@ -87,7 +126,7 @@ pub fn check_steps(spec: &ScenarioSpec, max_steps: u64, flag: &str) -> Result<f6
 }
 
 /// The record's estimated size in bytes, recording every `record_every`-th
-/// of `steps` steps (and the last).
+/// of `steps` rows (steps, or samples: [`estimated_rows`]) and the last.
 pub fn estimated_record_bytes(spec: &ScenarioSpec, steps: f64, record_every: usize) -> f64 {
     let rows = (steps / record_every as f64).floor() + 2.0;
     rows * estimated_columns(spec) as f64 * BYTES_PER_FIELD
@@ -100,7 +139,8 @@ pub fn record_every_for(spec: &ScenarioSpec, steps: f64, bytes: f64) -> u64 {
     (steps / rows).ceil().max(1.0) as u64
 }
 
-/// Refuses a record above `max_gb`, and returns a warning for one above 1 GB.
+/// Refuses a record of `steps` rows ([`estimated_rows`]) above `max_gb`,
+/// and returns a warning for one above 1 GB.
 pub fn check_record(
     spec: &ScenarioSpec,
     steps: f64,
@@ -167,6 +207,32 @@ mod tests {
         // The record is 9.46 MB.
         let bytes = estimated_record_bytes(&adaptive, 30000.0, 1);
         assert!((bytes / 9.46e6 - 1.0).abs() < 0.2, "{bytes}");
+    }
+
+    #[test]
+    fn sampled_work_counts_substeps_and_rows_count_samples() {
+        let Some(mut spec) = dobc_scenarios::canonical("pendulum-sign-sampled") else {
+            panic!("pendulum-sign-sampled is canonical")
+        };
+        assert_eq!(estimated_steps(&spec), 30000.0);
+        assert_eq!(estimated_rows(&spec), 30000.0);
+        assert_eq!(estimated_columns(&spec), 14 + 3);
+        // Ts = 1e-2 with dt = 1e-3: ten substeps a sample, a tenth of the rows.
+        if let Some(s) = &mut spec.sampling {
+            s.period = 1e-2;
+        }
+        assert_eq!(estimated_steps(&spec), 30000.0);
+        assert_eq!(estimated_rows(&spec), 3000.0);
+        // Ts = 1e-5 with dt = 1e-3: one substep a sample.
+        if let Some(s) = &mut spec.sampling {
+            s.period = 1e-5;
+        }
+        assert_eq!(estimated_steps(&spec), 3e6);
+        let e = check_steps(&spec, 1_000_000, "--max-steps")
+            .err()
+            .map(|e| e.message().to_string())
+            .unwrap_or_default();
+        assert!(e.contains("3000000 samples of Ts = 1e-5 s") && e.contains("--max-steps"), "{e}");
     }
 
     #[test]

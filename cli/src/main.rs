@@ -22,6 +22,7 @@ mod output;
 mod record;
 mod reproduce;
 mod run;
+mod sampling;
 mod verify;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};

@@ -1,7 +1,7 @@
 //! `dobc run`: one scenario into `DIR/NAME.csv` and `DIR/NAME.status.json`.
 
 use crate::exit::Failure;
-use crate::limits::{DEFAULT_MAX_RECORD_GB, DEFAULT_MAX_STEPS_RUN, check_record, check_steps};
+use crate::limits::{DEFAULT_MAX_RECORD_GB, DEFAULT_MAX_STEPS_RUN, check_record, check_steps, estimated_rows};
 use crate::output::Out;
 use crate::record::RecordSink;
 use crate::{errln, outln};
@@ -11,13 +11,23 @@ use std::path::PathBuf;
 
 const AFTER_HELP: &str = "\
 The record DIR/NAME.csv has one header line, then one row per RK4 step
-(every K-th with --record-every K, and always the last), values in
-shortest round-trip form:
+(with --sample-period: per sample; every K-th with --record-every K, and
+always the last), values in shortest round-trip form:
   t, x1, x2, x1_ref, x2_ref, u, d, d_hat, sigma
 (the contract columns), then the truth's parts delta_f_1, delta_f_2,
 g1_delta_u_1, g1_delta_u_2, d_lumped, and, for the adaptive scenarios,
 W_hat_norm, eps_hat, rho_hat_1 … rho_hat_p. An empty field is a signal the
 scenario does not have (d_hat, sigma without observer or controller).
+
+Sampled-data loop (--sample-period, or a [sampling] table in the file):
+observer and controller run once a sample at the measured x, u is held
+until the next sample through the actuator's limits, and the plant is
+integrated in between (RK4, ceil(Ts/dt) substeps a sample). A row is a
+sample: x the true state, u the held u applied from that sample, d the
+true disturbance, d_hat and sigma as the controller computed them from the
+measured x; the record adds u_cmd (the command before the actuator) and
+x1_meas, x2_meas (the measured x). --u-max, --u-rate-max, --noise-std,
+--quantum, --seed and --delay-samples need a sampled-data loop.
 
 Beside it, DIR/NAME.status.json says how the run ended: \"status\":
 \"completed\", or \"failed\" with the time of the last row and the error.
@@ -30,6 +40,8 @@ Examples:
   dobc run pendulum-sat --out out
   dobc run pendulum-sat --x0 -0.2,0.1 --t-end 10
   dobc run gyro-adaptive --record-every 10 --out out
+  dobc run pendulum-sign --sample-period 1e-3 --out out
+  dobc run pendulum-sat --sample-period 1e-3 --noise-std 1e-3 --seed 7 --u-max 2.5
   dobc run pendulum-sat --dump-config > mine.toml
   dobc run --config mine.toml --out out";
 
@@ -58,6 +70,8 @@ pub struct RunArgs {
     /// Override the initial state, e.g. --x0 -0.2,0.1.
     #[arg(long, value_name = "X1,X2", value_delimiter = ',', allow_hyphen_values = true, value_parser = crate::number)]
     x0: Option<Vec<f64>>,
+    #[command(flatten)]
+    sampling: crate::sampling::SamplingArgs,
     /// Record every K-th step (the last is always recorded).
     #[arg(long, value_name = "K", default_value = "1", allow_hyphen_values = true, value_parser = crate::count_at_least_one)]
     record_every: u64,
@@ -88,7 +102,7 @@ fn apply_overrides(spec: &mut ScenarioSpec, args: &RunArgs) -> Result<(), Failur
     if let Some(x0) = &args.x0 {
         spec.x0 = x0.clone();
     }
-    Ok(())
+    args.sampling.apply(spec)
 }
 
 fn print_summary(out: &mut Out, s: &Summary) {
@@ -134,12 +148,12 @@ pub fn main(args: &RunArgs, out: &mut Out) -> Result<(), Failure> {
     // is created. The work bound comes first so that it names its override
     // flag; a bad horizon or step estimates to 0 steps and is named by the
     // validation.
-    let steps = check_steps(&spec, args.max_steps, "--max-steps")?;
+    check_steps(&spec, args.max_steps, "--max-steps")?;
     dobc_scenarios::check_record_name(&spec.name).map_err(|e| Failure::Usage(e.to_string()))?;
     dobc_scenarios::validate(&spec).map_err(|e| Failure::Usage(e.to_string()))?;
     let record_every = usize::try_from(args.record_every)
         .map_err(|_| Failure::Usage(format!("--record-every {}: too large", args.record_every)))?;
-    if let Some(warning) = check_record(&spec, steps, record_every, args.max_record_gb)? {
+    if let Some(warning) = check_record(&spec, estimated_rows(&spec), record_every, args.max_record_gb)? {
         errln!("{warning}");
     }
     std::fs::create_dir_all(&args.out)

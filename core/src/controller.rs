@@ -57,6 +57,34 @@ pub trait Controller<T: Scalar, const N: usize> {
         state: &Self::State,
     ) -> Result<ControlAction<T, Self::State>, EvalError>;
 
+    /// The controller state one sample later in a sampled-data loop
+    /// (method §11): `state` at the sample, whose rate there was `rate`
+    /// (the [`ControlAction::state_rate`] of this sample's
+    /// [`Controller::control`]), advanced over a sample of length `period`
+    /// with the sample's `input` held (t, measured x, reference, estimate),
+    /// as a digital implementation of the adaptive laws computes it.
+    ///
+    /// Provided: one classical RK4 step of the state's own ODE
+    /// ṡ = `control(input, s).state_rate` with the input held. For laws
+    /// whose rate does not depend on their own state (the paper's
+    /// eqs. 26–28 without leakage or projection) this is exactly
+    /// s + period · rate, the forward-Euler update; with σ-modification or
+    /// projection it is the held ODE to O(period⁵).
+    fn sampled_update<F: VectorFields<T, N>>(
+        &self,
+        input: &ControllerInput<'_, T, N, F>,
+        state: &Self::State,
+        rate: &Self::State,
+        period: T,
+    ) -> Result<Self::State, EvalError> {
+        if state.dim() == 0 {
+            return Ok(state.clone());
+        }
+        crate::rk4::rk4_step_with(input.t, period, state, Some(rate), |_, s| {
+            Ok(self.control(input, s)?.state_rate)
+        })
+    }
+
     /// Names of extra record columns (e.g. `W_hat_norm`), after the truth's.
     fn diagnostic_names(&self) -> Vec<String> {
         Vec::new()

@@ -89,6 +89,33 @@ pub trait DisturbanceObserver<T: Scalar, const N: usize> {
         u: T,
     ) -> Result<Self::State, EvalError>;
 
+    /// The observer state one sample later in a sampled-data loop
+    /// (method §11): `state` at the sample time `t`, advanced over a sample
+    /// of length `period` with the measured `x` (and its `terms`) and the
+    /// applied `u` held, as a digital implementation computes it.
+    ///
+    /// Provided: one classical RK4 step of the observer's own ODE
+    /// ż = [`DisturbanceObserver::derivative`]`(t', x, terms, z, u)` over
+    /// [t, t + period], t' running and x, u held. Its error on that held
+    /// ODE is O(period⁵) a sample, far below the O(period²) a sample of
+    /// holding x itself, so the discrete observer is within O(period) of
+    /// the continuous one (first order, as any zero-order hold); it is
+    /// stable while period × (the fastest rate of ż in z) < 2.78, RK4's
+    /// limit on the negative real axis. An observer whose held ODE has a
+    /// closed-form solution overrides this (the NDO: the exact exponential
+    /// of its linear part).
+    fn sampled_update<F: VectorFields<T, N>>(
+        &self,
+        t: T,
+        period: T,
+        x: &SVector<T, N>,
+        terms: &F,
+        state: &Self::State,
+        u: T,
+    ) -> Result<Self::State, EvalError> {
+        crate::rk4::rk4_step_with(t, period, state, None, |s, z| self.derivative(s, x, terms, z, u))
+    }
+
     /// Names of extra record columns (observer internals), after the truth's.
     fn diagnostic_names(&self) -> Vec<String> {
         Vec::new()

@@ -3,6 +3,7 @@
 use crate::state::offset;
 use crate::{EvalError, OdeState, Scalar, System, lit};
 
+
 /// Classical RK4: for `ẏ = F(t, y)` and step `h`,
 ///
 /// ```text
@@ -60,4 +61,39 @@ impl Rk4 {
         next.add_scaled(sixth, &k4);
         Ok(next)
     }
+}
+
+/// One classical RK4 step of size `h` from `(t, y)` for a vector field given
+/// as a closure: the step a component uses to advance its own ODE over a
+/// sample with its inputs held (the provided
+/// [`crate::DisturbanceObserver::sampled_update`] and
+/// [`crate::Controller::sampled_update`]). `k1` is `rate(t, y)`, already
+/// evaluated by the caller or not (`None`).
+pub fn rk4_step_with<T: Scalar, S: OdeState<T>>(
+    t: T,
+    h: T,
+    y: &S,
+    k1: Option<&S>,
+    rate: impl Fn(T, &S) -> Result<S, EvalError>,
+) -> Result<S, EvalError> {
+    let half = h * lit::<T>(0.5);
+    let first;
+    let k1 = match k1 {
+        Some(k) => k,
+        None => {
+            first = rate(t, y)?;
+            &first
+        }
+    };
+    let k2 = rate(t + half, &offset(y, half, k1))?;
+    let k3 = rate(t + half, &offset(y, half, &k2))?;
+    let k4 = rate(t + h, &offset(y, h, &k3))?;
+    let sixth = h / lit::<T>(6.0);
+    let third = h / lit::<T>(3.0);
+    let mut next = y.clone();
+    next.add_scaled(sixth, k1);
+    next.add_scaled(third, &k2);
+    next.add_scaled(third, &k3);
+    next.add_scaled(sixth, &k4);
+    Ok(next)
 }

@@ -138,15 +138,15 @@ pub struct RunEnd<T, S, O> {
 /// Row bookkeeping shared by the fixed-step and adaptive drivers: every K-th
 /// step is recorded; the most recent unrecorded row is kept so that the last
 /// one can always be written, also when a run ends in an error.
-struct Rows<'r, T, S, O, R: Recorder<T, S, O>> {
-    recorder: &'r mut R,
-    every: usize,
-    rows: usize,
-    pending: Option<(T, S, O)>,
+pub(crate) struct Rows<'r, T, S, O, R: Recorder<T, S, O>> {
+    pub(crate) recorder: &'r mut R,
+    pub(crate) every: usize,
+    pub(crate) rows: usize,
+    pub(crate) pending: Option<(T, S, O)>,
 }
 
 impl<T: Copy, S: Clone, O: Clone, R: Recorder<T, S, O>> Rows<'_, T, S, O, R> {
-    fn push(&mut self, step: usize, t: T, state: &S, output: &O) -> std::io::Result<()> {
+    pub(crate) fn push(&mut self, step: usize, t: T, state: &S, output: &O) -> std::io::Result<()> {
         self.recorder.observe(t, state, output);
         if step % self.every == 0 {
             self.pending = None;
@@ -158,7 +158,7 @@ impl<T: Copy, S: Clone, O: Clone, R: Recorder<T, S, O>> Rows<'_, T, S, O, R> {
         }
     }
 
-    fn flush(&mut self) -> std::io::Result<()> {
+    pub(crate) fn flush(&mut self) -> std::io::Result<()> {
         if let Some((t, s, o)) = self.pending.take() {
             self.rows += 1;
             self.recorder.record(t, &s, &o)?;
@@ -167,7 +167,7 @@ impl<T: Copy, S: Clone, O: Clone, R: Recorder<T, S, O>> Rows<'_, T, S, O, R> {
     }
 
     /// Ends a failed run: writes the last evaluated row, then returns `err`.
-    fn fail<V>(&mut self, err: SimError) -> Result<V, SimError> {
+    pub(crate) fn fail<V>(&mut self, err: SimError) -> Result<V, SimError> {
         self.flush()?;
         Err(err)
     }

@@ -72,6 +72,36 @@ impl<T: Scalar, const N: usize, G: ObserverGain<T, N>> DisturbanceObserver<T, N>
         let p = self.gain.p(x);
         Ok(Vector1::new(-lambda * z[0] - self.gain.project(x, terms, u, p)))
     }
+
+    /// The exact discretisation of eq. (11) over a sample with x and u
+    /// held (method §11): with λ = l(x) g2(x) and q = l(x)(g2 p + f + g1 u)
+    /// constant over the sample, ż = −λ z − q is linear with constant
+    /// coefficients, and
+    ///
+    /// ```text
+    /// z(t + Ts) = z − φ (z + q/λ),   φ = 1 − e^{−λ Ts}
+    /// ```
+    ///
+    /// (φ computed as −expm1(−λ Ts), accurate for small λ Ts). Stable for
+    /// every Ts > 0; the provided RK4 step agrees with it to O((λ Ts)⁵).
+    /// Refuses λ(x) ≤ 0 like [`DisturbanceObserver::estimate`].
+    fn sampled_update<F: VectorFields<T, N>>(
+        &self,
+        t: T,
+        period: T,
+        x: &SVector<T, N>,
+        terms: &F,
+        z: &Vector1<T>,
+        u: T,
+    ) -> Result<Vector1<T>, EvalError> {
+        let lambda = self.gain.lambda(x, terms);
+        if !lambda.is_finite() || lambda <= T::zero() {
+            return Err(EvalError::observer_gain_not_positive(t, x, lambda));
+        }
+        let q = self.gain.project(x, terms, u, self.gain.p(x));
+        let phi = -(-lambda * period).exp_m1();
+        Ok(Vector1::new(z[0] - phi * (z[0] + q / lambda)))
+    }
 }
 
 impl<G: ToScalar> ToScalar for Ndo<G> {

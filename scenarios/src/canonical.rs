@@ -6,6 +6,7 @@ use crate::spec::*;
 /// Names of the canonical scenarios, in the order `dobc list` shows them.
 pub const CANONICAL_NAMES: &[&str] = &[
     "pendulum-sign",
+    "pendulum-sign-sampled",
     "pendulum-sign-no-ndo",
     "pendulum-sat",
     "pendulum-adaptive",
@@ -22,6 +23,13 @@ pub fn canonical(name: &str) -> Option<ScenarioSpec> {
         "pendulum-sign" => ScenarioSpec {
             name: name.into(),
             description: "Figs. 1-3: NDO + SMC (eq. 14) with sign switching, d = 0.2 sin(x1 x2)".into(),
+            ..pendulum_base(sign())
+        },
+        "pendulum-sign-sampled" => ScenarioSpec {
+            name: name.into(),
+            description: "Figs. 2-3 as a digital controller runs them: pendulum-sign sampled at 1 kHz, u held between samples"
+                .into(),
+            sampling: Some(SamplingSpec::with_period(1e-3)),
             ..pendulum_base(sign())
         },
         "pendulum-sign-no-ndo" => ScenarioSpec {
@@ -95,6 +103,7 @@ pub fn canonical(name: &str) -> Option<ScenarioSpec> {
             d_hat0: 0.0,
             t_end: 20.0,
             integrator: rk4(),
+            sampling: None,
         },
         "pendulum-adaptive" => ScenarioSpec {
             name: name.into(),
@@ -125,6 +134,7 @@ pub fn canonical(name: &str) -> Option<ScenarioSpec> {
             d_hat0: 0.1,
             t_end: 20.0,
             integrator: rk4(),
+            sampling: None,
         },
         _ => return None,
     };
@@ -246,5 +256,6 @@ fn pendulum_base(switching: SwitchingSpec) -> ScenarioSpec {
         d_hat0: -1.0,
         t_end: 30.0,
         integrator: rk4(),
+        sampling: None,
     }
 }

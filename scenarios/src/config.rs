@@ -79,6 +79,37 @@ const HEADER: &str = "\
 /// `(section, key, comment)`: the comment written after `key = …` in the
 /// table `[section]` (array indices dropped; "" is the top level).
 const COMMENTS: &[(&str, &str, &str)] = &[
+    (
+        "sampling",
+        "period",
+        "sample period Ts (s) of the sampled-data loop: observer and controller run once a sample, u held between; the plant is integrated by [integrator] in ceil(Ts/dt) substeps a sample",
+    ),
+    ("sampling", "u_max", "actuator magnitude limit |u| <= u_max (units of u); omit for none"),
+    (
+        "sampling",
+        "u_rate_max",
+        "actuator rate limit |du/dt| <= u_rate_max (units of u per s); omit for none",
+    ),
+    (
+        "sampling",
+        "noise_std",
+        "std. deviation of Gaussian noise on every measured state (units of x); 0 = none",
+    ),
+    (
+        "sampling",
+        "quantum",
+        "measured x rounded to a multiple of this (units of x), after the noise; omit for none",
+    ),
+    (
+        "sampling",
+        "seed",
+        "noise seed, 0 .. 2^63-1: the same seed gives the same run on every machine",
+    ),
+    (
+        "sampling",
+        "delay_samples",
+        "0, or 1: the u computed at a sample is applied from the next one",
+    ),
     ("", "name", "record file stem: the run writes DIR/NAME.csv"),
     ("", "description", "one line on what the scenario shows"),
     ("", "x0", "initial plant state x(0) = [x1, x2] (pendulum: rad, rad/s)"),

@@ -18,6 +18,7 @@ mod error;
 mod record_name;
 mod run;
 mod run_status;
+mod sampling;
 mod spec;
 
 pub use adaptive::{SUPPORTED_NODE_COUNTS, SpecApproximator};
@@ -28,6 +29,7 @@ pub use config::{ConfigError, from_toml, load_toml_file, to_toml};
 pub use csv_sink::CsvSink;
 pub use error::{RunFailure, ScenarioError};
 pub use record_name::{MAX_NAME_BYTES, check_record_name};
-pub use run::{LoopVisitor, RowSink, Summary, column_names, run, validate, with_closed_loop};
+pub use run::{LoopVisitor, RowSink, Summary, column_names, run, sampled_column_names, validate, with_closed_loop};
 pub use run_status::{RunOutcome, RunStatus};
+pub use sampling::{MAX_SEED, SampledParts, sampled_parts};
 pub use spec::*;

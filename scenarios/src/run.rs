@@ -9,8 +9,9 @@ use dobc_controllers::{
 };
 use dobc_core::nalgebra::SVector;
 use dobc_core::{
-    ClosedLoop, Controller, DisturbanceObserver, Dop853, DormandPrince45, Integrator, LinearSurface, LoopOutput,
-    LoopState, Plant, Recorder, Reference, RunSettings, Scalar, TruePlant, Truth, ZeroInput, lit, simulate, to_f64,
+    ClosedLoop, Controller, DigitalLoop, DigitalOutput, DigitalState, DisturbanceObserver, Dop853, DormandPrince45,
+    GaussianNoise, Integrator, LinearSurface, LoopOutput, LoopState, Plant, Recorder, Reference, RunSettings,
+    SampledSettings, SampledState, Scalar, TruePlant, Truth, ZeroInput, lit, simulate, simulate_sampled, to_f64,
 };
 use dobc_observers::{LinearGain, Ndo, NoObserver};
 use dobc_plants::{Gyro, GyroParameters, InvertedPendulum, PendulumParameters};
@@ -44,6 +45,7 @@ pub fn with_closed_loop<T: Scalar, V: LoopVisitor<T>>(
     visitor: V,
 ) -> Result<V::Output, ScenarioError> {
     let settings = settings::<T>(spec)?;
+    crate::sampled_parts::<T>(spec)?;
     let x0 = vector::<T>("x0", &spec.x0)?;
     if !spec.d_hat0.is_finite() {
         return Err(ScenarioError::invalid(
@@ -299,6 +301,15 @@ pub fn column_names(n: usize, extra: &[String]) -> Vec<String> {
     names
 }
 
+/// The columns a sampled-data record (method §11) adds after every other:
+/// `u_cmd` (the controller's command before the actuator) and
+/// `x1_meas … xn_meas` (the measured state the controller used).
+pub fn sampled_column_names(n: usize) -> Vec<String> {
+    let mut names = vec!["u_cmd".to_string()];
+    names.extend((1..=n).map(|i| format!("x{i}_meas")));
+    names
+}
+
 /// A short account of a run (complete, or up to its failure).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Summary {
@@ -331,14 +342,17 @@ struct RowRecorder<'a, O, C, K> {
     summary: Summary,
 }
 
-impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>, K: RowSink>
-    Recorder<T, LoopState<T, N, O::State, C::State>, LoopOutput<T, N>> for RowRecorder<'_, O, C, K>
-{
-    fn record(&mut self, t: T, s: &LoopState<T, N, O::State, C::State>, o: &LoopOutput<T, N>) -> std::io::Result<()> {
+impl<O, C, K: RowSink> RowRecorder<'_, O, C, K> {
+    /// Fills the row's values up to the component diagnostics.
+    fn fill<T: Scalar>(&mut self, t: T, x: &SVector<T, N>, o: &LoopOutput<T, N>, observer: &O::State, controller: &C::State)
+    where
+        O: DisturbanceObserver<T, N>,
+        C: Controller<T, N>,
+    {
         let v = &mut self.values;
         v.clear();
         v.push(Some(to_f64(t)));
-        v.extend(s.x.iter().map(|x| Some(to_f64(*x))));
+        v.extend(x.iter().map(|x| Some(to_f64(*x))));
         v.extend(o.x_ref.iter().map(|x| Some(to_f64(*x))));
         v.extend([
             Some(to_f64(o.u)),
@@ -349,26 +363,67 @@ impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>, K: RowSink>
         v.extend(o.delta_f.iter().map(|x| Some(to_f64(*x))));
         v.extend(o.g1_delta_u.iter().map(|x| Some(to_f64(*x))));
         v.push(Some(to_f64(o.d_lumped)));
-        self.observer.diagnostics(&s.observer, &mut |x| v.push(Some(to_f64(x))));
-        self.controller
-            .diagnostics(&s.controller, &mut |x| v.push(Some(to_f64(x))));
-        self.sink.row(v)
+        self.observer.diagnostics(observer, &mut |x| v.push(Some(to_f64(x))));
+        self.controller.diagnostics(controller, &mut |x| v.push(Some(to_f64(x))));
     }
 
-    fn observe(&mut self, t: T, s: &LoopState<T, N, O::State, C::State>, o: &LoopOutput<T, N>) {
+    /// Keeps the summary figures of one evaluated row.
+    fn account<T: Scalar>(&mut self, t: T, x: &SVector<T, N>, o: &LoopOutput<T, N>) {
         let sm = &mut self.summary;
         sm.steps += 1;
         sm.t_final = to_f64(t);
         // Reuses the buffer: no allocation per step.
         sm.x_final.clear();
-        sm.x_final.extend(s.x.iter().map(|x| to_f64(*x)));
-        sm.final_error = to_f64((s.x - o.x_ref).norm());
+        sm.x_final.extend(x.iter().map(|x| to_f64(*x)));
+        sm.final_error = to_f64((x - o.x_ref).norm());
         sm.max_abs_u = sm.max_abs_u.max(to_f64(o.u).abs());
     }
 }
 
+impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>, K: RowSink>
+    Recorder<T, LoopState<T, N, O::State, C::State>, LoopOutput<T, N>> for RowRecorder<'_, O, C, K>
+{
+    fn record(&mut self, t: T, s: &LoopState<T, N, O::State, C::State>, o: &LoopOutput<T, N>) -> std::io::Result<()> {
+        self.fill(t, &s.x, o, &s.observer, &s.controller);
+        self.sink.row(&self.values)
+    }
+
+    fn observe(&mut self, t: T, s: &LoopState<T, N, O::State, C::State>, o: &LoopOutput<T, N>) {
+        self.account(t, &s.x, o);
+    }
+}
+
+/// The state of a sampled-data run of the scenario loop.
+type DigitalRunState<T, O, C> = SampledState<
+    SVector<T, N>,
+    DigitalState<T, <O as DisturbanceObserver<T, N>>::State, <C as Controller<T, N>>::State>,
+>;
+
+/// One row per sample (method §11): the contract columns, the truth's, the
+/// components', then [`sampled_column_names`].
+impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>, K: RowSink>
+    Recorder<T, DigitalRunState<T, O, C>, DigitalOutput<T, N>> for RowRecorder<'_, O, C, K>
+{
+    fn record(&mut self, t: T, s: &DigitalRunState<T, O, C>, o: &DigitalOutput<T, N>) -> std::io::Result<()> {
+        self.fill(
+            t,
+            &s.continuous,
+            &o.signals,
+            &s.discrete.observer,
+            &s.discrete.controller,
+        );
+        self.values.push(Some(to_f64(o.u_command)));
+        self.values.extend(o.x_measured.iter().map(|x| Some(to_f64(*x))));
+        self.sink.row(&self.values)
+    }
+
+    fn observe(&mut self, t: T, s: &DigitalRunState<T, O, C>, o: &DigitalOutput<T, N>) {
+        self.account(t, &s.continuous, &o.signals);
+    }
+}
+
 struct RunVisitor<'a, K> {
-    name: &'a str,
+    spec: &'a ScenarioSpec,
     record_every: usize,
     sink: &'a mut K,
 }
@@ -389,8 +444,9 @@ impl<T: Scalar, K: RowSink> LoopVisitor<T> for RunVisitor<'_, K> {
         R: Reference<T, N>,
     {
         settings.record_every = self.record_every;
+        let sampled = crate::sampled_parts::<T>(self.spec)?;
         let summary = Summary {
-            name: self.name.to_string(),
+            name: self.spec.name.clone(),
             steps: 0,
             t_final: 0.0,
             x_final: Vec::with_capacity(N),
@@ -399,8 +455,20 @@ impl<T: Scalar, K: RowSink> LoopVisitor<T> for RunVisitor<'_, K> {
             evaluations: None,
             elapsed: std::time::Duration::ZERO,
         };
+        // The digital loop owns the parts (without sampling it is not run).
+        let mut digital = DigitalLoop::new(lp);
+        if let Some(parts) = &sampled {
+            digital = digital
+                .with_actuator(parts.actuator)
+                .with_measurement(parts.measurement, parts.seed)
+                .with_delay(parts.delay);
+        }
+        let lp = &digital.closed_loop;
         let mut extra = lp.observer.diagnostic_names();
         extra.extend(lp.controller.diagnostic_names());
+        if sampled.is_some() {
+            extra.extend(sampled_column_names(N));
+        }
         let names = column_names(N, &extra);
         if let Err(e) = self.sink.columns(&names) {
             return Err(ScenarioError::run(e.into(), summary));
@@ -413,11 +481,30 @@ impl<T: Scalar, K: RowSink> LoopVisitor<T> for RunVisitor<'_, K> {
             summary,
         };
         let start = std::time::Instant::now();
-        let result = simulate(&lp, initial, &settings, &mut rec);
+        let result = match sampled {
+            None => simulate(lp, initial, &settings, &mut rec).map(|end| end.evaluations),
+            Some(parts) => {
+                let y0 = SampledState {
+                    continuous: initial.x,
+                    discrete: DigitalState {
+                        observer: initial.observer,
+                        controller: initial.controller,
+                        last_output: T::zero(),
+                        queued: T::zero(),
+                        noise: GaussianNoise::new(parts.seed),
+                    },
+                };
+                let sampled_settings = SampledSettings {
+                    run: settings,
+                    period: parts.period,
+                };
+                simulate_sampled(&digital, y0, &sampled_settings, &mut rec).map(|end| end.evaluations)
+            }
+        };
         rec.summary.elapsed = start.elapsed();
         match result {
-            Ok(end) => {
-                rec.summary.evaluations = Some(end.evaluations);
+            Ok(evaluations) => {
+                rec.summary.evaluations = Some(evaluations);
                 Ok(rec.summary)
             }
             Err(error) => Err(ScenarioError::run(error, rec.summary)),
@@ -438,7 +525,7 @@ pub fn run<T: Scalar, K: RowSink>(
     with_closed_loop::<T, _>(
         spec,
         RunVisitor {
-            name: &spec.name,
+            spec,
             record_every,
             sink,
         },

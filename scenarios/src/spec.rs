@@ -33,8 +33,66 @@ pub struct ScenarioSpec {
     pub d_hat0: f64,
     /// Horizon (s).
     pub t_end: f64,
-    /// The integrator.
+    /// The integrator (with [`ScenarioSpec::sampling`]: of the plant
+    /// between samples).
     pub integrator: IntegratorSpec,
+    /// The sampled-data loop (method §11); absent: the continuous-time loop
+    /// (controller and observer evaluated at every integrator stage).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sampling: Option<SamplingSpec>,
+}
+
+/// The loop as a digital controller runs it (method §11): measurement,
+/// observer and controller once every `period`, u held in between through
+/// an actuator with limits, the plant integrated between samples by the
+/// scenario's integrator (RK4: ⌈period/dt⌉ substeps a sample).
+///
+/// Every value is a plain number (or absent), so that a sweep can vary it
+/// by its dotted key (`sampling.period`, `sampling.noise_std`, …).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SamplingSpec {
+    /// The sample period Ts (s): finite, > 0, at most t_end.
+    pub period: f64,
+    /// The actuator's magnitude limit |u| ≤ u_max (finite, > 0); absent: none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub u_max: Option<f64>,
+    /// The actuator's rate limit |u̇| ≤ u_rate_max, units of u per second
+    /// (finite, > 0); absent: none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub u_rate_max: Option<f64>,
+    /// Standard deviation of the Gaussian noise added to every component of
+    /// the measured x (finite, ≥ 0; units of x).
+    #[serde(default)]
+    pub noise_std: f64,
+    /// Quantum of the measured x, rounded to a multiple of it after the noise
+    /// (finite, > 0); absent: no quantisation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub quantum: Option<f64>,
+    /// The seed of the noise (0 … 2⁶³ − 1): the same seed gives the same run
+    /// on every machine.
+    #[serde(default)]
+    pub seed: u64,
+    /// Samples of delay between measurement and actuation: 0, or 1 (the u
+    /// computed at t_k is applied from t_{k+1}).
+    #[serde(default)]
+    pub delay_samples: u32,
+}
+
+impl SamplingSpec {
+    /// A sampled-data loop with period `period`: ideal actuator, exact
+    /// measurement, no delay.
+    pub fn with_period(period: f64) -> Self {
+        Self {
+            period,
+            u_max: None,
+            u_rate_max: None,
+            noise_std: 0.0,
+            quantum: None,
+            seed: 0,
+            delay_samples: 0,
+        }
+    }
 }
 
 /// A built-in plant and its parameters.

@@ -36,6 +36,7 @@ pub mod chaos;
 pub mod claim;
 pub mod design;
 mod pointwise;
+mod sampled_trajectory;
 mod search;
 pub mod strategies;
 pub mod theorem2;
@@ -48,6 +49,9 @@ pub use num_dual::Dual64;
 pub use pointwise::{
     DEFAULT_RTOL, LoopPoint, PointError, PointReport, Violation, check_point, check_state, evaluate_with_rate,
     require_real, state_at,
+};
+pub use sampled_trajectory::{
+    SampledRise, SampledTrajectoryReport, SampledTrajectorySettings, check_sampled_trajectory,
 };
 pub use search::{
     Counterexample, Failure, SearchFailed, SearchPassed, ci_config, deterministic_config, find_counterexample,

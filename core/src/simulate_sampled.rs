@@ -1,0 +1,238 @@
+//! Running a sampled-data system over a horizon: a sample every period,
+//! the continuous part integrated in between (method §11).
+
+use crate::simulate::Rows;
+use crate::step_control::AdaptiveStepper;
+use crate::{
+    Held, Integrator, OdeState, ParameterError, Recorder, Rk4, RunEnd, RunSettings, SampledState, SampledSystem,
+    Scalar, SimError, System, error::require_positive, lit, to_f64,
+};
+
+/// Horizon, sample period, the integrator of the continuous part between
+/// samples, and the record interval of a sampled-data run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SampledSettings<T> {
+    /// Horizon, integrator and record interval (in samples). With
+    /// [`Integrator::Rk4`] of step h, each sample of length Δ is covered by
+    /// m = ⌈Δ/h⌉ equal RK4 substeps (so the sample instants are hit
+    /// exactly); with an adaptive integrator each sample is integrated on
+    /// its own from the integrator's first step (the hold jumps at a
+    /// sample, so no stage carries over).
+    pub run: RunSettings<T>,
+    /// The sample period Ts.
+    pub period: T,
+}
+
+impl<T: Scalar> SampledSettings<T> {
+    /// Checks the run settings, and the period: finite, > 0, at most the
+    /// horizon, with at most [`RunSettings::MAX_STEPS`] samples and (RK4)
+    /// substeps in all.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        self.run.validate()?;
+        require_positive("period", to_f64(self.period))?;
+        let span = to_f64(self.run.t_end) - to_f64(self.run.t0);
+        if to_f64(self.period) > span {
+            return Err(ParameterError::new(
+                "period",
+                to_f64(self.period),
+                alloc::format!("<= t_end - t0 = {span}"),
+            ));
+        }
+        let work = self.samples() as f64 * self.substeps() as f64;
+        let max = RunSettings::<T>::MAX_STEPS as f64;
+        if self.samples() as f64 > max || work > max {
+            return Err(ParameterError::new(
+                "period",
+                to_f64(self.period),
+                alloc::format!(
+                    "large enough that the run's {work:e} samples x substeps stay <= RunSettings::MAX_STEPS = {max:e}"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The number of samples after t0 (the last may be shorter than the
+    /// period, ending exactly at t_end).
+    pub fn samples(&self) -> usize {
+        whole_or_ceil(to_f64(self.run.t_end - self.run.t0) / to_f64(self.period))
+    }
+
+    /// RK4 substeps per full sample (1 for an adaptive integrator, whose
+    /// count is known only while it runs).
+    pub fn substeps(&self) -> usize {
+        match self.run.integrator {
+            Integrator::Rk4 { h } => whole_or_ceil(to_f64(self.period) / to_f64(h)).max(1),
+            Integrator::DormandPrince45(_) | Integrator::Dop853(_) => 1,
+        }
+    }
+}
+
+/// `ratio` rounded when it is within 1e-9 of a whole number, else rounded up
+/// (as the fixed-step driver does with t_end / h).
+fn whole_or_ceil(ratio: f64) -> usize {
+    if !ratio.is_finite() || ratio <= 0.0 {
+        return 0;
+    }
+    let r = if libm::fabs(ratio - libm::round(ratio)) < 1e-9 {
+        libm::round(ratio)
+    } else {
+        libm::ceil(ratio)
+    };
+    r as usize
+}
+
+/// Simulates the sampled-data `system` from `y0`: at every sample
+/// t_k = t0 + k·Ts (and at t_end) the system's [`SampledSystem::sample`]
+/// gives the hold and the row; in between the continuous part is
+/// integrated with that hold. One row per sample is handed to `recorder`
+/// (every `record_every`-th, and always the last, at t_end).
+///
+/// [`RunEnd::steps`] counts the integration steps of the continuous part,
+/// [`RunEnd::evaluations`] its rate evaluations plus one per sample. A run
+/// that fails writes its record up to the last sample it could evaluate,
+/// then returns the error.
+pub fn simulate_sampled<T, S, R>(
+    system: &S,
+    y0: SampledState<S::Continuous, S::Discrete>,
+    settings: &SampledSettings<T>,
+    recorder: &mut R,
+) -> Result<RunEnd<T, SampledState<S::Continuous, S::Discrete>, S::Output>, SimError>
+where
+    T: Scalar,
+    S: SampledSystem<T>,
+    R: Recorder<T, SampledState<S::Continuous, S::Discrete>, S::Output>,
+{
+    settings.validate()?;
+    let run = &settings.run;
+    let mut rows = Rows {
+        recorder,
+        every: run.record_every,
+        rows: 0,
+        pending: None,
+    };
+    let n_samples = settings.samples();
+    let time = |k: usize| {
+        if k == n_samples {
+            run.t_end
+        } else {
+            run.t0 + settings.period * lit::<T>(k as f64)
+        }
+    };
+    let mut state = y0;
+    let (mut steps, mut evaluations) = (0usize, 0usize);
+    for k in 0..n_samples {
+        let (t, t_next) = (time(k), time(k + 1));
+        let sample = match system.sample(t, t_next - t, &state.continuous, &state.discrete) {
+            Ok(s) => s,
+            Err(e) => return rows.fail(e.into()),
+        };
+        evaluations += 1;
+        rows.push(k, t, &state, &sample.output)?;
+        let held = Held {
+            system,
+            hold: &sample.hold,
+        };
+        let advanced = match run.integrator {
+            Integrator::Rk4 { h } => rk4_over(&held, t, t_next, &state.continuous, h),
+            Integrator::DormandPrince45(dp) => adaptive_over(&held, t, t_next, &state.continuous, dp.stepper()),
+            Integrator::Dop853(dp) => adaptive_over(&held, t, t_next, &state.continuous, dp.stepper()),
+        };
+        let (x, n, e) = match advanced {
+            Ok(a) => a,
+            Err(e) => {
+                // Write the sample just evaluated even when K skips it.
+                if rows.pending.is_none() && k % rows.every != 0 {
+                    rows.pending = Some((t, state.clone(), sample.output));
+                }
+                return rows.fail(e);
+            }
+        };
+        steps += n;
+        evaluations += e;
+        if steps > RunSettings::<T>::MAX_STEPS {
+            return rows.fail(SimError::Parameter(ParameterError::new(
+                "steps",
+                steps as f64,
+                alloc::format!("<= RunSettings::MAX_STEPS = {}", RunSettings::<T>::MAX_STEPS),
+            )));
+        }
+        if !x.is_finite() {
+            return rows.fail(SimError::NonFiniteState { t: to_f64(t_next) });
+        }
+        state = SampledState {
+            continuous: x,
+            discrete: sample.next,
+        };
+    }
+    // The sample at t_end: its row ends the record.
+    let t = run.t_end;
+    match system.sample(t, settings.period, &state.continuous, &state.discrete) {
+        Ok(last) => {
+            rows.pending = None;
+            rows.recorder.observe(t, &state, &last.output);
+            rows.rows += 1;
+            rows.recorder.record(t, &state, &last.output)?;
+            Ok(RunEnd {
+                t,
+                state,
+                output: last.output,
+                steps,
+                evaluations: evaluations + 1,
+                rows: rows.rows,
+            })
+        }
+        Err(e) => rows.fail(e.into()),
+    }
+}
+
+/// The continuous state, integration steps and evaluations after a sample.
+type Advanced<C> = (C, usize, usize);
+
+/// [t, t_next] in ⌈(t_next − t)/h⌉ equal RK4 substeps.
+fn rk4_over<T: Scalar, H: System<T>>(
+    held: &H,
+    t: T,
+    t_next: T,
+    x: &H::State,
+    h: T,
+) -> Result<Advanced<H::State>, SimError> {
+    let span = t_next - t;
+    let m = whole_or_ceil(to_f64(span) / to_f64(h)).max(1);
+    let sub = span / lit::<T>(m as f64);
+    let mut y = x.clone();
+    for j in 0..m {
+        let s = t + sub * lit::<T>(j as f64);
+        let s_next = if j + 1 == m { t_next } else { s + sub };
+        y = Rk4.step(held, s, &y, s_next - s)?.0;
+    }
+    Ok((y, m, 4 * m))
+}
+
+/// [t, t_next] with a fresh adaptive stepper.
+fn adaptive_over<T: Scalar, H: System<T>, A: AdaptiveStepper<T, H>>(
+    held: &H,
+    t: T,
+    t_next: T,
+    x: &H::State,
+    mut stepper: A,
+) -> Result<Advanced<H::State>, SimError> {
+    let (mut s, mut y, mut n) = (t, x.clone(), 0usize);
+    while s < t_next {
+        let step = stepper.advance(held, s, &y, t_next)?;
+        s = step.t;
+        y = step.state;
+        n += 1;
+        if !y.is_finite() {
+            return Err(SimError::NonFiniteState { t: to_f64(s) });
+        }
+        if n >= RunSettings::<T>::MAX_STEPS {
+            return Err(SimError::Parameter(ParameterError::new(
+                "steps",
+                n as f64,
+                alloc::format!("<= RunSettings::MAX_STEPS = {}", RunSettings::<T>::MAX_STEPS),
+            )));
+        }
+    }
+    Ok((y, n, stepper.evaluations()))
+}
