@@ -72,7 +72,8 @@ impl SamplingArgs {
             if self.any() {
                 return Err(Failure::Usage(format!(
                     "`{}` is a continuous-time scenario: --u-max, --u-rate-max, --noise-std, --quantum, --seed and \
-                     --delay-samples apply to the sampled-data loop; give its sample period with --sample-period S",
+                     --delay-samples apply to the sampled-data loop; give its sample period with --sample-period S \
+                     (the continuous-time loop has no sample at which to hold, limit or measure u)",
                     spec.name
                 )));
             }
@@ -97,5 +98,46 @@ impl SamplingArgs {
             s.delay_samples = v;
         }
         Ok(())
+    }
+}
+
+/// The sampled-data flags of `dobc verify`: those of [`SamplingArgs`]
+/// except `--seed`, which there is the pointwise search's (the sampled-data
+/// claim is made for exact measurement, so no noise is drawn).
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct VerifySamplingArgs {
+    /// Check the sampled-data loop with this sample period Ts (s) (key sampling.period).
+    #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = crate::number)]
+    pub sample_period: Option<f64>,
+    /// Actuator magnitude limit |u| <= U (key sampling.u_max); where it bites, the claim fails.
+    #[arg(long, value_name = "U", allow_hyphen_values = true, value_parser = crate::number)]
+    pub u_max: Option<f64>,
+    /// Actuator rate limit |du/dt| <= R (key sampling.u_rate_max); where it bites, the claim fails.
+    #[arg(long, value_name = "R", allow_hyphen_values = true, value_parser = crate::number)]
+    pub u_rate_max: Option<f64>,
+    /// Measurement noise (key sampling.noise_std): > 0 makes no claim (exit 3).
+    #[arg(long, value_name = "STD", allow_hyphen_values = true, value_parser = crate::number)]
+    pub noise_std: Option<f64>,
+    /// Quantum of the measured x (key sampling.quantum): makes no claim (exit 3).
+    #[arg(long, value_name = "Q", allow_hyphen_values = true, value_parser = crate::number)]
+    pub quantum: Option<f64>,
+    /// Samples of delay, 0 or 1 (key sampling.delay_samples): 1 makes no claim (exit 3).
+    #[arg(long, value_name = "K", allow_hyphen_values = true, value_parser = delay)]
+    pub delay_samples: Option<u32>,
+}
+
+impl VerifySamplingArgs {
+    /// Sets the given keys of `spec.sampling` (as [`SamplingArgs::apply`]).
+    pub fn apply(&self, spec: &mut ScenarioSpec) -> Result<(), Failure> {
+        SamplingArgs {
+            sample_period: self.sample_period,
+            u_max: self.u_max,
+            u_rate_max: self.u_rate_max,
+            noise_std: self.noise_std,
+            quantum: self.quantum,
+            seed: None,
+            delay_samples: self.delay_samples,
+        }
+        .apply(spec)
     }
 }

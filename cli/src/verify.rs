@@ -12,8 +12,8 @@ use crate::outln;
 use crate::output::Out;
 use dobc_scenarios::ControllerSpec;
 use dobc_validation::{
-    Failure as SearchFailure, SearchFailed, VerifyError, VerifyOptions, VerifyReport, verify_adaptive_scenario,
-    verify_scenario,
+    Failure as SearchFailure, RunCheck, SampledTrajectoryReport, SearchFailed, TrajectoryReport, VerifyError,
+    VerifyOptions, VerifyReport, verify_adaptive_scenario, verify_scenario,
 };
 use std::path::PathBuf;
 
@@ -24,8 +24,16 @@ dual numbers at --cases points), then a verdict: the claim HOLDS (exit 0)
 or FAILS (exit 1, with a shrunk counterexample). A scenario without a
 sliding-mode controller makes no claim (exit 3).
 
+A sampled-data scenario (--sample-period, or a [sampling] table) is
+checked as the digital loop it is: V may rise by at most Ts^2 L/2 a sample
+(L the sup of |d2V/dt2| over the sample) beyond Ts times the continuous
+bound, and sigma stays in the band Ts max|dsigma/dt| (method 11).
+--u-max and --u-rate-max are kept (where they bite, the claim fails);
+noise, quantisation and delay make no claim (exit 3).
+
 Examples:
   dobc verify pendulum-constant-disturbance                # holds
+  dobc verify pendulum-sign --sample-period 1e-3           # the sampled-data claim
   dobc verify pendulum-constant-disturbance --kappa 0.1    # fails: kappa < 1/4
   dobc run pendulum-sat --dump-config > mine.toml && dobc verify --config mine.toml";
 
@@ -55,6 +63,8 @@ pub struct VerifyArgs {
     /// Seed of the pointwise search.
     #[arg(long, default_value_t = 20100101)]
     seed: u64,
+    #[command(flatten)]
+    sampling: crate::sampling::VerifySamplingArgs,
     /// Refuse runs of more integration steps than this.
     #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_STEPS_VERIFY, allow_hyphen_values = true, value_parser = crate::count_at_least_one)]
     max_steps: u64,
@@ -74,6 +84,15 @@ pub fn main(args: &VerifyArgs, out: &mut Out) -> Result<(), Failure> {
         .map_err(|_| Failure::Usage(format!("--cases {}: must be <= {}", args.cases, u32::MAX)))?;
     if let Some(t_end) = args.t_end {
         spec.t_end = t_end;
+    }
+    args.sampling.apply(&mut spec)?;
+    if spec.sampling.is_some() && matches!(spec.controller, ControllerSpec::Adaptive { .. }) {
+        return Err(Failure::NoClaim(format!(
+            "no stability claim to verify for `{}` in the sampled-data loop: the sampled-data check \
+             (method 11) covers Theorem 1's controller (eq. 14); Theorem 2's adaptive loop is checked \
+             in continuous time (drop --sample-period / [sampling])",
+            spec.name
+        )));
     }
     // The work bound first (it names its override flag; a bad horizon
     // estimates to 0 steps and is named by the validation).
@@ -112,10 +131,87 @@ fn verdict(out: &mut Out, holds: bool) -> Result<(), Failure> {
 }
 
 fn print_report(out: &mut Out, r: &VerifyReport) {
-    let t = &r.trajectory;
     outln!(out, "scenario: {}", r.name);
     outln!(out, "claim:    {}", r.claim);
     outln!(out, "design:   {}", r.design);
+    match &r.trajectory {
+        RunCheck::Continuous(t) => print_continuous(out, t),
+        RunCheck::Sampled(t) => print_sampled(out, t),
+    }
+    print_search(out, r);
+}
+
+fn print_sampled(out: &mut Out, t: &SampledTrajectoryReport<2>) {
+    outln!(
+        out,
+        "run:      sampled-data loop, {} samples of Ts = {} s, V {:.6e} -> {:.6e}",
+        t.samples,
+        t.period,
+        t.v_start,
+        t.v_end
+    );
+    outln!(
+        out,
+        "claim along the run (method 11): V(k+1) - V(k) <= Ts B(k) + Ts^2 L(k) / 2, L = sup |d2V/dt2| over the sample"
+    );
+    if let Some((time, e)) = &t.ended_by {
+        outln!(out, "          the run ended at t = {time}: {e}");
+    }
+    outln!(out, "largest rise of V over a sample: {:.3e}", t.largest_rise);
+    if let Some(r) = &t.tightest {
+        outln!(
+            out,
+            "tightest sample: t = {} (x = {:?}): V change {:.3e} against Ts B = {:.3e} + Ts^2 L/2 = {:.3e} (+ rounding {:.1e}; ratio {:.3})",
+            r.t,
+            r.x.as_slice(),
+            r.change,
+            r.first_order,
+            r.second_order,
+            r.tolerance,
+            r.ratio()
+        );
+    }
+    outln!(out, "sample violations: {}", t.rise_violations);
+    outln!(
+        out,
+        "V rising outside the band |sigma| <= 2 Ts max|dsigma/dt| (beyond max(Ts B, 0)): {} samples",
+        t.band_violations
+    );
+    if let Some(r) = &t.first_band_violation {
+        outln!(
+            out,
+            "  first at t = {} (x = {:?}): V change {:.3e} at |sigma| = {:.3e} > band {:.3e}",
+            r.t,
+            r.x.as_slice(),
+            r.change,
+            r.sigma.abs(),
+            r.band
+        );
+    }
+    if let Some(w) = &t.worst_margin {
+        outln!(
+            out,
+            "worst dV/dt-bound margin at the samples: B - dV/dt = {:.3e} at t = {} (dV/dt = {:.3e}, B = {:.3e}, x = {:?})",
+            w.margin,
+            w.report.signals.t,
+            w.report.v_dot,
+            w.report.bound.value().unwrap_or(f64::NAN),
+            w.report.signals.x.as_slice()
+        );
+    }
+    outln!(out, "pointwise violations at the samples: {}", t.point_violations);
+    if let Some(b) = &t.band {
+        outln!(
+            out,
+            "quasi-sliding band after t = {}: max |sigma| = {:.3e} (bound Ts max|dsigma/dt| = {:.3e})",
+            b.t_reach,
+            b.band,
+            b.bound
+        );
+    }
+}
+
+fn print_continuous(out: &mut Out, t: &TrajectoryReport<2>) {
     outln!(
         out,
         "run:      {} RK4 steps, V {:.6e} -> {:.6e}",
@@ -162,6 +258,9 @@ fn print_report(out: &mut Out, r: &VerifyReport) {
             c.bound
         );
     }
+}
+
+fn print_search(out: &mut Out, r: &VerifyReport) {
     let g = &r.region;
     outln!(
         out,

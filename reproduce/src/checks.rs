@@ -170,7 +170,7 @@ pub fn expected_outcome(name: &str) -> ExpectedOutcome {
 
 fn table(name: &str) -> Vec<Expect> {
     match name {
-        "pendulum-sign" | "pendulum-sat" => {
+        "pendulum-sign" | "pendulum-sign-sampled" | "pendulum-sat" => {
             vec![PENDULUM_SETTLES, PENDULUM_U, D_TILDE_STARTS, D_TILDE_DECAYS]
         }
         // The paper omits u for the adaptive run ("the output of the sliding
@@ -282,6 +282,14 @@ pub fn comparisons() -> Vec<Comparison> {
             quantity: "TV(u) sat / TV(u) sign",
             expected: "sat removes the chattering of u (Figs. 2 vs 5)",
             scenarios: ["pendulum-sat", "pendulum-sign"],
+            measure: |a, b| Some(a.total_variation_u / b.total_variation_u),
+            bound: Bound::AtMost(0.1),
+        },
+        Comparison {
+            quantity: "TV(u) sat / TV(u) sign, sampled at 1 kHz",
+            expected: "sat removes the chattering of u (Figs. 2 vs 5), against the chattering a digital \
+                       controller has (method §11)",
+            scenarios: ["pendulum-sat", "pendulum-sign-sampled"],
             measure: |a, b| Some(a.total_variation_u / b.total_variation_u),
             bound: Bound::AtMost(0.1),
         },

@@ -59,7 +59,7 @@ pub use search::{
 };
 pub use strategies::Region;
 pub use trajectory::{Chattering, Rise, TrajectoryReport, TrajectorySettings, WorstMargin, check_trajectory};
-pub use verify::{VerifyError, VerifyOptions, VerifyReport, verify_scenario};
+pub use verify::{RunCheck, VerifyError, VerifyOptions, VerifyReport, verify_scenario};
 pub use verify_adaptive::{AdaptiveVerifyReport, verify_adaptive_scenario};
 
 /// Everything a downstream `proptest!` block needs.

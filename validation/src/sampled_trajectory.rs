@@ -23,11 +23,22 @@
 //! V_{k+1} − V_k ≤ Ts B_k + ½ Ts² L_k                      (S)
 //! ```
 //!
-//! V may rise by at most ½Ts²L_k a sample, and falls wherever
-//! Ts η |σ_k| s(σ_k) > ½ Ts² L_k: with s = sign the run is attracted to the
-//! band |σ| ≲ Ts L/(2η), and since σ moves by Ts σ̇ in a sample (mean value
-//! theorem) it stays within |σ| ≤ Ts max|σ̇| once it has crossed σ = 0:
-//! the quasi-sliding band, O(Ts).
+//! (S) alone is only a statement about one sample: it holds for any Ts.
+//! What makes it a stability claim is where the second-order term is
+//! spent. V falls wherever Ts η |σ_k| s(σ_k) > ½ Ts² L_k; with s = sign that
+//! is everywhere outside a band |σ| ≲ Ts L/(2η), and since σ moves by
+//! Ts σ̇ in a sample (mean value theorem), a sample that can end on the
+//! other side of σ = 0 starts within Ts max|σ̇| of it. Hence the band claim
+//!
+//! ```text
+//! V_{k+1} > V_k + max(Ts B_k, 0)   only where   |σ_k| ≤ 2 Ts M_k,   M_k = max |σ̇| over the sample   (B)
+//! ```
+//!
+//! (where B_k > 0, the input-to-state case, V may rise by all of (S)), and
+//! after the first crossing σ stays within |σ| ≤ Ts max|σ̇|: the
+//! quasi-sliding band, O(Ts). A too-large Ts breaks (B): the loop then
+//! moves so far in a sample that V rises away from the surface (the pole
+//! swings up, far outside any band).
 //!
 //! # How it is checked
 //!
@@ -41,6 +52,7 @@
 //!   its own size (Ts |V⃛| < |V̈|): the regime in which holding u is a
 //!   second-order perturbation. A too-large Ts leaves that regime, and (S)
 //!   then fails — the band argument no longer applies;
+//! - (B) at every sample, M_k the larger |σ̇| at the two ends of the sample;
 //! - with s = sign, after the first sign change of σ at the samples, the
 //!   band max |σ_k| against Ts · max|σ̇| over both ends of every sample.
 //!
@@ -120,6 +132,10 @@ pub struct SampledRise<const N: usize> {
     pub second_order: f64,
     /// The rounding allowance.
     pub tolerance: f64,
+    /// σ_k.
+    pub sigma: f64,
+    /// 2 Ts M_k: the band within which V may spend the second-order term.
+    pub band: f64,
 }
 
 impl<const N: usize> SampledRise<N> {
@@ -152,6 +168,11 @@ pub struct SampledTrajectoryReport<const N: usize> {
     pub worst_margin: Option<WorstMargin<N>>,
     /// Samples where V̇(t_k⁺) ≤ B_k failed.
     pub point_violations: usize,
+    /// Samples where V rose beyond max(Ts B_k, 0) outside the band
+    /// |σ_k| ≤ 2 Ts M_k (claim B).
+    pub band_violations: usize,
+    /// The first of them.
+    pub first_band_violation: Option<SampledRise<N>>,
     /// The quasi-sliding band, for a claim with s = sign: after the first
     /// sign change of σ at the samples, max |σ_k| against Ts · max |σ̇|.
     pub band: Option<Chattering>,
@@ -171,6 +192,7 @@ impl<const N: usize> SampledTrajectoryReport<N> {
     pub fn holds(&self) -> bool {
         self.rise_violations == 0
             && self.point_violations == 0
+            && self.band_violations == 0
             && self.ended_by.is_none()
             && self.band.is_none_or(|b| b.band <= b.bound)
     }
@@ -305,6 +327,8 @@ where
         largest_rise: 0.0,
         worst_margin: None,
         point_violations: 0,
+        band_violations: 0,
+        first_band_violation: None,
         band: None,
         ended_by: None,
         x_min: SVector::from_element(f64::INFINITY),
@@ -312,8 +336,9 @@ where
         max_abs_d_tilde: 0.0,
     };
     // What the previous sample left to check once V_{k+1} is known:
-    // (t_k, x_k, V_k, Ts B_k, ½Ts²L_k, R_k).
-    let mut open: Option<(f64, SVector<f64, N>, f64, Option<f64>, f64, f64)> = None;
+    // (t_k, x_k, V_k, Ts B_k, ½Ts²L_k, R_k, σ_k, 2 Ts M_k).
+    #[allow(clippy::type_complexity)]
+    let mut open: Option<(f64, SVector<f64, N>, f64, Option<f64>, f64, f64, f64, f64)> = None;
     let mut t_reach: Option<f64> = None;
     let (mut band, mut max_sigma_rate) = (0.0f64, 0.0f64);
     let mut last_sigma: Option<f64> = None;
@@ -357,7 +382,7 @@ where
         report.v_end = v;
         report.samples = k;
         // (S) for the sample that ended here.
-        if let Some((t0, x0, v0, first, second, r0)) = open.take()
+        if let Some((t0, x0, v0, first, second, r0, sigma0, band0)) = open.take()
             && let Some(first) = first
         {
             let rise = SampledRise {
@@ -368,7 +393,18 @@ where
                 first_order: first,
                 second_order: second,
                 tolerance: 8.0 * eps * r0.max(rounding) + f64::MIN_POSITIVE,
+                sigma: sigma0,
+                band: band0,
             };
+            // (B): outside the band, only the first-order allowance (all of
+            // (S) where the claim itself allows a rise).
+            let allowed = if first > 0.0 { first + second } else { 0.0 };
+            if sigma0.abs() > band0 && rise.change > allowed + rise.tolerance {
+                report.band_violations += 1;
+                if report.first_band_violation.is_none() {
+                    report.first_band_violation = Some(rise.clone());
+                }
+            }
             report.largest_rise = report.largest_rise.max(rise.change);
             if report.tightest.as_ref().is_none_or(|r| rise.ratio() > r.ratio()) {
                 report.tightest = Some(rise.clone());
@@ -445,15 +481,27 @@ where
                 break;
             }
         };
-        if chatter && t_reach.is_some() && let Some(sigma) = end_point.signals.sigma {
-            max_sigma_rate = max_sigma_rate.max(sigma.rate.abs());
+        let rate_at = |p: &PointReport<N>| p.signals.sigma.map_or(0.0, |s| s.rate.abs());
+        let m_k = rate_at(&point).max(rate_at(&end_point));
+        if chatter && t_reach.is_some() {
+            max_sigma_rate = max_sigma_rate.max(rate_at(&end_point));
         }
+        let sigma_k = point.signals.sigma.map_or(0.0, |s| s.value);
         let l = 2.0 * v_ddot_start.abs().max(v_ddot_end.abs());
         let first = match point.bound {
             Bound::Decrease(b) | Bound::InputToState(b) => Some(span * b),
             Bound::NotClaimed => None,
         };
-        open = Some((t, point.signals.x, v, first, 0.5 * span * span * l, rounding));
+        open = Some((
+            t,
+            point.signals.x,
+            v,
+            first,
+            0.5 * span * span * l,
+            rounding,
+            sigma_k,
+            2.0 * span * m_k,
+        ));
         state = SampledState {
             continuous: x,
             discrete: sample.next,

@@ -5,12 +5,13 @@ use crate::claim::{DisturbanceClass, Theorem1};
 use crate::pointwise::{DEFAULT_RTOL, PointError};
 use crate::search::{SearchFailed, SearchPassed, deterministic_config, find_counterexample};
 use crate::strategies::{Region, loop_points, to_switching, to_vector};
+use crate::sampled_trajectory::{SampledTrajectoryReport, SampledTrajectorySettings, check_sampled_trajectory};
 use crate::trajectory::{TrajectoryReport, TrajectorySettings, check_trajectory};
 use dobc_controllers::{SmcController, SmcGains};
 use dobc_core::nalgebra::SVector;
 use dobc_core::{
-    ClosedLoop, Controller, DisturbanceObserver, LinearSurface, LoopState, ParameterError, Reference, RunSettings,
-    Switching, TruePlant, lit,
+    ClosedLoop, Controller, DigitalLoop, DisturbanceObserver, LinearSurface, LoopState, ParameterError, Reference,
+    RunSettings, Switching, TruePlant, lit,
 };
 use dobc_scenarios::{
     ControllerSpec, DisturbanceTerm, InputUncertaintySpec, IntegratorSpec, LoopVisitor, ModelErrorSpec, N,
@@ -72,6 +73,35 @@ pub enum VerifyError {
     Design(#[from] crate::design::DesignError),
 }
 
+/// V along the scenario's run: the continuous-time loop's check, or the
+/// sampled-data loop's (method §11).
+#[derive(Debug, Clone, PartialEq)]
+pub enum RunCheck {
+    /// The continuous-time loop ([`check_trajectory`]).
+    Continuous(TrajectoryReport<N>),
+    /// The sampled-data loop ([`check_sampled_trajectory`]).
+    Sampled(SampledTrajectoryReport<N>),
+}
+
+impl RunCheck {
+    /// True when the claim held along the run.
+    pub fn holds(&self) -> bool {
+        match self {
+            RunCheck::Continuous(r) => r.holds(),
+            RunCheck::Sampled(r) => r.holds(),
+        }
+    }
+
+    /// The componentwise extent of the plant states visited, and the largest
+    /// |d̃| (for the pointwise search region).
+    fn extent(&self) -> (SVector<f64, N>, SVector<f64, N>, f64) {
+        match self {
+            RunCheck::Continuous(r) => (r.x_min, r.x_max, r.max_abs_d_tilde),
+            RunCheck::Sampled(r) => (r.x_min, r.x_max, r.max_abs_d_tilde),
+        }
+    }
+}
+
 /// The outcome of verifying a scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VerifyReport {
@@ -82,7 +112,7 @@ pub struct VerifyReport {
     /// The design checked (gains, and whether they lie inside Theorem 1).
     pub design: String,
     /// V along the scenario's run.
-    pub trajectory: TrajectoryReport<N>,
+    pub trajectory: RunCheck,
     /// The region searched pointwise (the run's bounding box, widened).
     pub region: Region<N>,
     /// The pointwise search.
@@ -106,6 +136,7 @@ struct Visit<'a> {
     class: DisturbanceClass,
     d_hat0: f64,
     h: f64,
+    sampling: Option<dobc_scenarios::SampledParts<Dual64>>,
     options: VerifyOptions,
 }
 
@@ -142,17 +173,41 @@ impl LoopVisitor<Dual64> for Visit<'_> {
             controller,
             closed_loop.reference,
         );
-        let y0 = lp.initial_state(initial.x, lit(self.d_hat0));
         let claim = Theorem1::new(self.eta, self.switching, self.class)?;
         let t_end = settings.t_end.re;
-        let trajectory = check_trajectory(&lp, &claim, y0, &TrajectorySettings::rk4(t_end, self.h)?)?;
-        let span = trajectory.x_max - trajectory.x_min;
+        // The digital loop owns the parts (without sampling it is not run).
+        let mut digital = DigitalLoop::new(lp);
+        if let Some(parts) = &self.sampling {
+            digital = digital
+                .with_actuator(parts.actuator)
+                .with_measurement(parts.measurement, parts.seed)
+                .with_delay(parts.delay);
+        }
+        let lp = &digital.closed_loop;
+        let trajectory = match self.sampling {
+            None => {
+                let y0 = lp.initial_state(initial.x, lit(self.d_hat0));
+                RunCheck::Continuous(check_trajectory(
+                    lp,
+                    &claim,
+                    y0,
+                    &TrajectorySettings::rk4(t_end, self.h)?,
+                )?)
+            }
+            Some(parts) => {
+                let y0 = digital.initial_state(initial.x, lit(self.d_hat0));
+                let settings = SampledTrajectorySettings::new(t_end, parts.period.re, self.h)?;
+                RunCheck::Sampled(check_sampled_trajectory(&digital, &claim, y0, &settings)?)
+            }
+        };
+        let (x_min, x_max, max_abs_d_tilde) = trajectory.extent();
+        let span = x_max - x_min;
         let pad = span * 0.25 + SVector::<f64, N>::from_element(0.05);
-        let region = Region::new(trajectory.x_min - pad, trajectory.x_max + pad)?
+        let region = Region::new(x_min - pad, x_max + pad)?
             .with_time(t_end)?
-            .with_observer_error(2.0, 1.25 * trajectory.max_abs_d_tilde + 0.1)?;
+            .with_observer_error(2.0, 1.25 * max_abs_d_tilde + 0.1)?;
         let search = find_counterexample(
-            &lp,
+            lp,
             &claim,
             &loop_points(&region),
             deterministic_config(self.options.cases, self.options.seed),
@@ -189,7 +244,10 @@ impl LoopVisitor<Dual64> for Visit<'_> {
 
 /// Verifies Theorem 1's claim for `spec` (`options.cases` ≥ 1): simulates it (fixed-step RK4 on
 /// dual numbers), checks V along the run, then searches the run's widened
-/// bounding box pointwise. A constant disturbance is checked against
+/// bounding box pointwise. A scenario with a `[sampling]` table is checked
+/// as the sampled-data loop it is ([`check_sampled_trajectory`]: exact
+/// measurement and no delay only; actuator limits are kept, and fail the
+/// claim where they bite). A constant disturbance is checked against
 /// eq. (19), a time-varying one against the input-to-state form.
 ///
 /// Scenarios without a sliding-mode controller, or with Δf or Δu (Theorem 2's
@@ -237,6 +295,21 @@ pub fn verify_scenario(spec: &ScenarioSpec, options: &VerifyOptions) -> Result<V
     } else {
         DisturbanceClass::TimeVarying
     };
+    let sampling = dobc_scenarios::sampled_parts::<Dual64>(spec)?;
+    if let Some(parts) = &sampling {
+        if !parts.measurement.is_exact() {
+            return Err(not_applicable(
+                "its sampled-data loop measures x with noise or quantisation; the sampled-data claim \
+                 (method 11) is derived for the exact state (run it with `dobc run` to see what the noise does)",
+            ));
+        }
+        if parts.delay {
+            return Err(not_applicable(
+                "its sampled-data loop applies u one sample late; the sampled-data claim (method 11) \
+                 is derived for u computed from the state it acts on",
+            ));
+        }
+    }
     let h = match spec.integrator {
         IntegratorSpec::Rk4 { dt } => dt,
         IntegratorSpec::DormandPrince45 { .. } | IntegratorSpec::Dop853 { .. } => {
@@ -274,6 +347,7 @@ pub fn verify_scenario(spec: &ScenarioSpec, options: &VerifyOptions) -> Result<V
             class,
             d_hat0: spec.d_hat0,
             h,
+            sampling,
             options: *options,
         },
     )?
