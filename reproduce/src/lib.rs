@@ -33,6 +33,7 @@ mod font;
 pub mod metrics;
 mod summary;
 mod tee;
+pub mod tradeoff;
 
 pub use checks::{Check, ExpectedOutcome};
 pub use figures::{FIGURES, FigureSpec, Quantity, SeriesSpec, Trace};
