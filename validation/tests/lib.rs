@@ -9,6 +9,7 @@ mod design;
 mod downstream;
 mod fuzz;
 mod pointwise;
+mod sampled;
 mod scalar_conversion;
 mod theorem2;
 mod trajectory;
