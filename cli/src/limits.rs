@@ -93,7 +93,9 @@ pub fn estimated_columns(spec: &ScenarioSpec) -> usize {
     };
     sampled
         + match &spec.controller {
-            ControllerSpec::Adaptive { bound_estimator, .. } => base + 2 + if bound_estimator.is_some() { n } else { 0 },
+            ControllerSpec::Adaptive { bound_estimator, .. } => {
+                base + 2 + if bound_estimator.is_some() { n } else { 0 }
+            }
             _ => base,
         }
 }
@@ -232,7 +234,10 @@ mod tests {
             .err()
             .map(|e| e.message().to_string())
             .unwrap_or_default();
-        assert!(e.contains("3000000 samples of Ts = 1e-5 s") && e.contains("--max-steps"), "{e}");
+        assert!(
+            e.contains("3000000 samples of Ts = 1e-5 s") && e.contains("--max-steps"),
+            "{e}"
+        );
     }
 
     #[test]

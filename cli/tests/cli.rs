@@ -378,3 +378,91 @@ fn scenario_files_names_types_and_verify() {
     assert_eq!(code, Some(2), "{out}");
     assert!(out.contains("--cases") && !out.contains("HOLDS"), "{out}");
 }
+
+#[test]
+fn sample_period_runs_the_sampled_data_loop() {
+    let dir = temp_dir("sampled");
+    let out = dobc()
+        .args([
+            "run",
+            "pendulum-sign",
+            "--sample-period",
+            "1e-3",
+            "--t-end",
+            "2",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let mut reader = csv::Reader::from_path(dir.join("pendulum-sign.csv")).unwrap();
+    let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+    assert_eq!(
+        header,
+        dobc_scenarios::column_names(2, &dobc_scenarios::sampled_column_names(2))
+    );
+    assert_eq!(reader.records().count(), 2001, "one row per sample and t_end");
+}
+
+#[test]
+fn sampled_flags_need_a_sample_period_and_bad_values_name_their_key() {
+    let out = dobc().args(["run", "pendulum-sat", "--u-max", "2"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--sample-period"), "{err}");
+    for (flag, value, key) in [
+        ("--sample-period", "-1e-3", "sampling.period"),
+        ("--u-max", "0", "sampling.u_max"),
+        ("--u-rate-max", "-5", "sampling.u_rate_max"),
+        ("--noise-std", "-1", "sampling.noise_std"),
+        ("--quantum", "0", "sampling.quantum"),
+        ("--delay-samples", "3", "sampling.delay_samples"),
+        ("--seed", "9223372036854775808", "sampling.seed"),
+    ] {
+        let mut args = vec!["run", "pendulum-sat", "--sample-period", "1e-3", flag, value];
+        if flag == "--sample-period" {
+            args.truncate(2);
+            args.extend([flag, value]);
+        }
+        let out = dobc().args(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(key), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn verify_checks_the_sampled_loop_and_makes_no_claim_with_noise() {
+    let out = dobc()
+        .args([
+            "verify",
+            "pendulum-sign",
+            "--sample-period",
+            "1e-3",
+            "--t-end",
+            "2",
+            "--cases",
+            "8",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{text}");
+    assert!(
+        text.contains("sampled-data loop, 2000 samples") && text.contains("quasi-sliding band"),
+        "{text}"
+    );
+    let out = dobc()
+        .args([
+            "verify",
+            "pendulum-sign",
+            "--sample-period",
+            "1e-3",
+            "--noise-std",
+            "1e-3",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(3), "{}", String::from_utf8_lossy(&out.stderr));
+}

@@ -80,7 +80,10 @@ mod tests {
         // Standard errors: 1/sqrt(n) = 2.2e-3 for the mean, sqrt(2/n) = 3.2e-3 for the variance.
         assert!(mean.abs() < 1e-2, "{mean}");
         assert!((var - 1.0).abs() < 1.5e-2, "{var}");
-        assert_ne!(GaussianNoise::new(8).next_standard_normal(), GaussianNoise::new(7).next_standard_normal());
+        assert_ne!(
+            GaussianNoise::new(8).next_standard_normal(),
+            GaussianNoise::new(7).next_standard_normal()
+        );
     }
 
     #[test]

@@ -3,7 +3,6 @@
 use crate::state::offset;
 use crate::{EvalError, OdeState, Scalar, System, lit};
 
-
 /// Classical RK4: for `ẏ = F(t, y)` and step `h`,
 ///
 /// ```text

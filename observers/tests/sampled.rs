@@ -96,7 +96,10 @@ fn the_discrete_ndo_is_first_order_in_the_sample_period() {
             .collect();
         for w in errors.windows(2) {
             let order = (w[0] / w[1]).log2();
-            assert!((order - 1.0).abs() < 0.1, "lambda {lambda}: errors {errors:?}, order {order}");
+            assert!(
+                (order - 1.0).abs() < 0.1,
+                "lambda {lambda}: errors {errors:?}, order {order}"
+            );
         }
         // And it is small: the d̂ of this trajectory is O(1).
         assert!(errors[2] < 0.05, "{errors:?}");
@@ -111,7 +114,10 @@ fn the_exact_exponential_and_the_provided_rk4_step_agree_to_fifth_order() {
         let worst = exact.iter().zip(&rk4).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
         // RK4's error on e^{−λTs} is (λTs)⁵/120 a sample, on a state of O(1).
         let per_sample = (lambda * ts).powi(5) / 120.0;
-        assert!(worst < 200.0 * per_sample + 1e-14, "lambda {lambda}, Ts {ts}: {worst:e} vs {per_sample:e}");
+        assert!(
+            worst < 200.0 * per_sample + 1e-14,
+            "lambda {lambda}, Ts {ts}: {worst:e} vs {per_sample:e}"
+        );
     }
 }
 
@@ -125,7 +131,9 @@ fn the_exact_update_is_stable_where_rk4_is_not() {
     let (mut z_exact, mut z_rk4) = (Vector1::new(1.0), Vector1::new(1.0));
     for _ in 0..20 {
         z_exact = o.sampled_update(0.0, 0.05, &x, &terms, &z_exact, 0.0).unwrap();
-        z_rk4 = Provided(ndo(100.0)).sampled_update(0.0, 0.05, &x, &terms, &z_rk4, 0.0).unwrap();
+        z_rk4 = Provided(ndo(100.0))
+            .sampled_update(0.0, 0.05, &x, &terms, &z_rk4, 0.0)
+            .unwrap();
     }
     assert!(z_exact[0].abs() < 1e-40, "{z_exact}");
     assert!(z_rk4[0].abs() > 1e10, "{z_rk4}");

@@ -84,7 +84,11 @@ pub fn tradeoff_table() -> Result<String, ScenarioError> {
     out.push('\n');
     for period in PERIODS {
         for noise in NOISE {
-            let noise_text = if noise == 0.0 { "0".to_string() } else { format!("{noise:e}") };
+            let noise_text = if noise == 0.0 {
+                "0".to_string()
+            } else {
+                format!("{noise:e}")
+            };
             out.push_str(&format!("| {period:e} | {noise_text} |"));
             for gain in GAINS {
                 let spec = cell_spec(period, noise, gain)

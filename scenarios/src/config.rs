@@ -84,7 +84,11 @@ const COMMENTS: &[(&str, &str, &str)] = &[
         "period",
         "sample period Ts (s) of the sampled-data loop: observer and controller run once a sample, u held between; the plant is integrated by [integrator] in ceil(Ts/dt) substeps a sample",
     ),
-    ("sampling", "u_max", "actuator magnitude limit |u| <= u_max (units of u); omit for none"),
+    (
+        "sampling",
+        "u_max",
+        "actuator magnitude limit |u| <= u_max (units of u); omit for none",
+    ),
     (
         "sampling",
         "u_rate_max",

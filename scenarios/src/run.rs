@@ -344,8 +344,14 @@ struct RowRecorder<'a, O, C, K> {
 
 impl<O, C, K: RowSink> RowRecorder<'_, O, C, K> {
     /// Fills the row's values up to the component diagnostics.
-    fn fill<T: Scalar>(&mut self, t: T, x: &SVector<T, N>, o: &LoopOutput<T, N>, observer: &O::State, controller: &C::State)
-    where
+    fn fill<T: Scalar>(
+        &mut self,
+        t: T,
+        x: &SVector<T, N>,
+        o: &LoopOutput<T, N>,
+        observer: &O::State,
+        controller: &C::State,
+    ) where
         O: DisturbanceObserver<T, N>,
         C: Controller<T, N>,
     {
@@ -364,7 +370,8 @@ impl<O, C, K: RowSink> RowRecorder<'_, O, C, K> {
         v.extend(o.g1_delta_u.iter().map(|x| Some(to_f64(*x))));
         v.push(Some(to_f64(o.d_lumped)));
         self.observer.diagnostics(observer, &mut |x| v.push(Some(to_f64(x))));
-        self.controller.diagnostics(controller, &mut |x| v.push(Some(to_f64(x))));
+        self.controller
+            .diagnostics(controller, &mut |x| v.push(Some(to_f64(x))));
     }
 
     /// Keeps the summary figures of one evaluated row.

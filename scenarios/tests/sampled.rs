@@ -40,7 +40,11 @@ fn sign_law_at_1_khz_chatters_in_the_record_and_stays_near_zero() {
     let late: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= 10.0).collect();
     let changes = late.windows(2).filter(|w| u[w[0]] * u[w[1]] < 0.0).count();
     // After the transient u switches sign at (almost) every sample.
-    assert!(changes as f64 > 0.9 * late.len() as f64, "{changes} sign changes in {} samples", late.len());
+    assert!(
+        changes as f64 > 0.9 * late.len() as f64,
+        "{changes} sign changes in {} samples",
+        late.len()
+    );
     let max_x1 = late.iter().map(|&i| x1[i].abs()).fold(0.0, f64::max);
     assert!(max_x1 < 1e-3, "max |x1| = {max_x1}");
     // The columns the sampled record adds, and x_meas = x without noise.
@@ -57,7 +61,12 @@ fn the_quasi_sliding_band_scales_with_the_sample_period() {
     let measure = |ts: f64| {
         let r = rows(&sampled("pendulum-sign", SamplingSpec::with_period(ts), 12.0));
         let (t, sigma) = (r.column("t"), r.column("sigma"));
-        let late: Vec<f64> = t.iter().zip(&sigma).filter(|(t, _)| **t >= 10.0).map(|(_, s)| *s).collect();
+        let late: Vec<f64> = t
+            .iter()
+            .zip(&sigma)
+            .filter(|(t, _)| **t >= 10.0)
+            .map(|(_, s)| *s)
+            .collect();
         let mut steps: Vec<f64> = late.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
         steps.sort_by(f64::total_cmp);
         (band(&r, 10.0), steps[steps.len() / 2])
@@ -67,11 +76,20 @@ fn the_quasi_sliding_band_scales_with_the_sample_period() {
     // The band shrinks in proportion to Ts (a ratio near 10 — not 1 or 100);
     // where the chattering pattern slips the band is between 0.5 and 1 Ts η.
     let ratio = band_coarse / band_fine;
-    assert!((5.0..20.0).contains(&ratio), "band {band_coarse:e} at 1e-3, {band_fine:e} at 1e-4: ratio {ratio}");
-    assert!(band_coarse < 1.5e-3 && band_fine < 1.5e-4, "{band_coarse:e}, {band_fine:e}");
+    assert!(
+        (5.0..20.0).contains(&ratio),
+        "band {band_coarse:e} at 1e-3, {band_fine:e} at 1e-4: ratio {ratio}"
+    );
+    assert!(
+        band_coarse < 1.5e-3 && band_fine < 1.5e-4,
+        "{band_coarse:e}, {band_fine:e}"
+    );
     // The step of σ a sample is Ts η (η = 1) to within 10 %, at both periods.
     for (step, ts) in [(step_coarse, 1e-3), (step_fine, 1e-4)] {
-        assert!((step / ts - 1.0).abs() < 0.1, "median |dsigma| = {step:e} at Ts = {ts:e}");
+        assert!(
+            (step / ts - 1.0).abs() < 0.1,
+            "median |dsigma| = {step:e} at Ts = {ts:e}"
+        );
     }
 }
 
@@ -91,7 +109,10 @@ fn the_sampled_loop_converges_to_the_continuous_one_as_ts_shrinks() {
     };
     let (e1, e2) = (err(4e-3), err(2e-3));
     let (rx, rd) = (e1.0 / e2.0, e1.1 / e2.1);
-    assert!((1.7..2.3).contains(&rx) && (1.7..2.3).contains(&rd), "{e1:?} {e2:?}: {rx} {rd}");
+    assert!(
+        (1.7..2.3).contains(&rx) && (1.7..2.3).contains(&rd),
+        "{e1:?} {e2:?}: {rx} {rd}"
+    );
 }
 
 #[test]
@@ -269,12 +290,19 @@ fn sampling_round_trips_through_toml() {
         30.0,
     );
     let text = to_toml(&spec).unwrap();
-    assert!(text.contains("[sampling]") && text.contains("u_rate_max = 100.0"), "{text}");
+    assert!(
+        text.contains("[sampling]") && text.contains("u_rate_max = 100.0"),
+        "{text}"
+    );
     assert_eq!(from_toml(&text).unwrap(), spec);
     let bad = text.replace("u_max = 2.5", "u_max = -2.5");
     let e = from_toml(&bad).unwrap_err();
     assert_eq!(e.key.as_deref(), Some("sampling.u_max"));
     assert!(e.line.is_some());
     // Continuous-time specs dump no sampling table.
-    assert!(!to_toml(&canonical("pendulum-sat").unwrap()).unwrap().contains("sampling"));
+    assert!(
+        !to_toml(&canonical("pendulum-sat").unwrap())
+            .unwrap()
+            .contains("sampling")
+    );
 }

@@ -199,7 +199,13 @@ where
 
 /// The rounding scale R = Σᵢ |∂V/∂sᵢ| |sᵢ| + V at a real state (module
 /// documentation), one dual evaluation per component.
-pub(crate) fn rounding_scale<L, S, V, const N: usize>(lp: &L, claim: &V, t: f64, y: &S, v: f64) -> Result<f64, PointError>
+pub(crate) fn rounding_scale<L, S, V, const N: usize>(
+    lp: &L,
+    claim: &V,
+    t: f64,
+    y: &S,
+    v: f64,
+) -> Result<f64, PointError>
 where
     L: System<Dual64, State = S, Output = LoopOutput<Dual64, N>>,
     S: OdeState<Dual64>,

@@ -3,9 +3,9 @@
 
 use crate::claim::{DisturbanceClass, Theorem1};
 use crate::pointwise::{DEFAULT_RTOL, PointError};
+use crate::sampled_trajectory::{SampledTrajectoryReport, SampledTrajectorySettings, check_sampled_trajectory};
 use crate::search::{SearchFailed, SearchPassed, deterministic_config, find_counterexample};
 use crate::strategies::{Region, loop_points, to_switching, to_vector};
-use crate::sampled_trajectory::{SampledTrajectoryReport, SampledTrajectorySettings, check_sampled_trajectory};
 use crate::trajectory::{TrajectoryReport, TrajectorySettings, check_trajectory};
 use dobc_controllers::{SmcController, SmcGains};
 use dobc_core::nalgebra::SVector;
