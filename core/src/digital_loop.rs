@@ -148,7 +148,7 @@ where
         period: T,
         x: &SVector<T, N>,
         q: &Self::Discrete,
-    ) -> Result<Sample<Self::Discrete, T, DigitalOutput<T, N>>, EvalError> {
+    ) -> Result<crate::SampleOf<T, Self>, EvalError> {
         let lp = &self.closed_loop;
         let mut noise = q.noise.clone();
         let x_m = self.measurement.measure(x, &mut noise);

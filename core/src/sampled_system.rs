@@ -27,6 +27,10 @@ pub struct SampledState<C, D> {
     pub discrete: D,
 }
 
+/// What [`SampledSystem::sample`] returns for system `S`.
+pub type SampleOf<T, S> =
+    Sample<<S as SampledSystem<T>>::Discrete, <S as SampledSystem<T>>::Hold, <S as SampledSystem<T>>::Output>;
+
 /// A sampled-data system: at each sample t_k it reads the continuous state
 /// and its discrete state and decides what to hold until t_{k+1}; between
 /// samples the continuous state follows `rate` with that hold.
@@ -52,7 +56,7 @@ pub trait SampledSystem<T: Scalar> {
         period: T,
         continuous: &Self::Continuous,
         discrete: &Self::Discrete,
-    ) -> Result<Sample<Self::Discrete, Self::Hold, Self::Output>, EvalError>;
+    ) -> Result<SampleOf<T, Self>, EvalError>;
 
     /// The continuous state's rate at `(t, continuous)` with `hold` applied.
     fn rate(&self, t: T, continuous: &Self::Continuous, hold: &Self::Hold) -> Result<Self::Continuous, EvalError>;

@@ -82,6 +82,12 @@ fn whole_or_ceil(ratio: f64) -> usize {
     r as usize
 }
 
+/// The state a sampled-data driver owns for system `S`.
+pub type SampledStateOf<T, S> = SampledState<<S as SampledSystem<T>>::Continuous, <S as SampledSystem<T>>::Discrete>;
+
+/// Where a completed sampled-data run of system `S` ended.
+pub type SampledRunEnd<T, S> = RunEnd<T, SampledStateOf<T, S>, <S as SampledSystem<T>>::Output>;
+
 /// Simulates the sampled-data `system` from `y0`: at every sample
 /// t_k = t0 + k·Ts (and at t_end) the system's [`SampledSystem::sample`]
 /// gives the hold and the row; in between the continuous part is
@@ -94,14 +100,14 @@ fn whole_or_ceil(ratio: f64) -> usize {
 /// then returns the error.
 pub fn simulate_sampled<T, S, R>(
     system: &S,
-    y0: SampledState<S::Continuous, S::Discrete>,
+    y0: SampledStateOf<T, S>,
     settings: &SampledSettings<T>,
     recorder: &mut R,
-) -> Result<RunEnd<T, SampledState<S::Continuous, S::Discrete>, S::Output>, SimError>
+) -> Result<SampledRunEnd<T, S>, SimError>
 where
     T: Scalar,
     S: SampledSystem<T>,
-    R: Recorder<T, SampledState<S::Continuous, S::Discrete>, S::Output>,
+    R: Recorder<T, SampledStateOf<T, S>, S::Output>,
 {
     settings.validate()?;
     let run = &settings.run;
