@@ -2,6 +2,7 @@
 
 use crate::adaptive::{self, SpecApproximator};
 use crate::build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference, switching, vector};
+use crate::observer::{self as obs, SUPPORTED_EXOSYSTEM_STATES};
 use crate::{ScenarioError, spec::*};
 use dobc_controllers::{
     AdaptiveSmcController, ErrorBoundLaw, InputBoundEstimator, NoBoundEstimator, SmcController, SmcGains,
@@ -13,7 +14,7 @@ use dobc_core::{
     GaussianNoise, Integrator, LinearSurface, LoopOutput, LoopState, Plant, Recorder, Reference, RunSettings,
     SampledSettings, SampledState, Scalar, TruePlant, Truth, ZeroInput, lit, simulate, simulate_sampled, to_f64,
 };
-use dobc_observers::{LinearGain, Ndo, NoObserver};
+use dobc_observers::{LinearGain, NoObserver};
 use dobc_plants::{Gyro, GyroParameters, InvertedPendulum, PendulumParameters};
 
 /// The typed closed loop a scenario builds, handed to a visitor. Every
@@ -139,9 +140,30 @@ impl<T: Scalar, V: LoopVisitor<T>> Parts<'_, T, V> {
         match &self.spec.observer {
             ObserverSpec::None => self.with_observer(truth, NoObserver),
             ObserverSpec::Ndo { l } => {
-                let gain = LinearGain::new(vector::<T>("observer.l", l)?)
-                    .map_err(|e| ScenarioError::parameter("observer", e))?;
-                self.with_observer(truth, Ndo::new(gain))
+                let ndo = obs::ndo::<T>(l)?;
+                check_observer_gain(ndo.gain(), &self.x0, truth.nominal())?;
+                self.with_observer(truth, ndo)
+            }
+            ObserverSpec::Eso { bandwidth } => self.with_observer(truth, obs::eso::<T>(*bandwidth)?),
+            ObserverSpec::Sto { rate_bound } => self.with_observer(truth, obs::sto::<T>(*rate_bound)?),
+            spec @ (ObserverSpec::Harmonic { .. } | ObserverSpec::HoNdo { .. }) => {
+                let m = obs::exosystem_states(spec).unwrap_or(0);
+                // One arm per entry of SUPPORTED_EXOSYSTEM_STATES.
+                match m {
+                    2 => self.with_observer(truth, obs::exosystem::<T, 2>(spec)?),
+                    3 => self.with_observer(truth, obs::exosystem::<T, 3>(spec)?),
+                    4 => self.with_observer(truth, obs::exosystem::<T, 4>(spec)?),
+                    5 => self.with_observer(truth, obs::exosystem::<T, 5>(spec)?),
+                    _ => Err(ScenarioError::invalid(
+                        match spec {
+                            ObserverSpec::HoNdo { .. } => "observer.poles",
+                            _ => "observer.omegas",
+                        },
+                        format!(
+                            "an exosystem of {m} states is not compiled in (supported: {SUPPORTED_EXOSYSTEM_STATES:?})"
+                        ),
+                    )),
+                }
             }
         }
     }
@@ -243,6 +265,29 @@ impl<T: Scalar, V: LoopVisitor<T>> Parts<'_, T, V> {
     {
         let initial = lp.initial_state(self.x0, lit(self.spec.d_hat0));
         self.visitor.visit(lp, initial, self.settings)
+    }
+}
+
+/// The NDO needs λ(x) = l(x) g2(x) > 0 (eq. 13); a gain that breaks it at the
+/// initial state is refused before the run, naming `observer.l` (elsewhere
+/// the loop reports it where it happens).
+fn check_observer_gain<T: Scalar, P: Plant<T, N>>(
+    gain: &LinearGain<T, N>,
+    x0: &SVector<T, N>,
+    plant: &P,
+) -> Result<(), ScenarioError> {
+    use dobc_observers::ObserverGain;
+    let lambda = to_f64(gain.lambda(x0, &plant.terms(x0)));
+    if lambda.is_finite() && lambda > 0.0 {
+        Ok(())
+    } else {
+        Err(ScenarioError::invalid(
+            "observer.l",
+            format!(
+                "{:?} gives lambda(x0) = l . g2(x0) = {lambda}, which must be finite and > 0 (eq. 13)",
+                gain.coefficients().iter().map(|v| to_f64(*v)).collect::<Vec<_>>()
+            ),
+        ))
     }
 }
 

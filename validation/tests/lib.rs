@@ -8,6 +8,7 @@ mod counterexamples;
 mod design;
 mod downstream;
 mod fuzz;
+mod observer_error;
 mod pointwise;
 mod sampled;
 mod scalar_conversion;
