@@ -27,6 +27,7 @@ mod output;
 mod record;
 mod reproduce;
 mod run;
+mod sampling;
 #[cfg(feature = "verify")]
 mod verify;
 #[cfg(not(feature = "verify"))]

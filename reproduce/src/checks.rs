@@ -337,7 +337,7 @@ pub fn expected_outcome(name: &str) -> ExpectedOutcome {
 
 fn table(name: &str) -> Vec<Expect> {
     match name {
-        "pendulum-sign" | "pendulum-sat" => {
+        "pendulum-sign" | "pendulum-sign-sampled" | "pendulum-sat" => {
             vec![PENDULUM_SETTLES, PENDULUM_U, D_TILDE_E_FOLD, D_TILDE_DECAYS]
         }
         // The paper omits u for the adaptive run ("the output of the sliding
@@ -522,6 +522,17 @@ pub fn comparisons() -> Vec<Comparison> {
             measure: |a, b| Some(a.total_variation_u / b.total_variation_u),
             bound: Bound::AtMost(0.1),
         },
+        // The same against the sampled-data sign law, whose u chatters at
+        // the sample rate as a digital controller's does (Fig. 2).
+        Comparison {
+            quantity: "TV(u) sat / TV(u) sign, sampled at 1 kHz",
+            expected: "sat removes the chattering of u (Figs. 2 vs 5), against the chattering a digital \
+                       controller has (method §11)",
+            kind: Kind::Range,
+            scenarios: ["pendulum-sat", "pendulum-sign-sampled"],
+            measure: |a, b| Some(a.total_variation_u / b.total_variation_u),
+            bound: Bound::AtMost(0.1),
+        },
         // The paper's text: SMC with the observer does better than without
         // (Fig. 1). Tested as stated: the steady error with the NDO is not
         // larger than without.
@@ -623,7 +634,7 @@ mod tests {
         let slow_observer: fn(&mut Metrics) = |m| m.d_tilde_e_fold_time = Some(1.5);
         let no_decay: fn(&mut Metrics) = |m| m.max_abs_d_tilde_late = Some(0.2);
         match name {
-            "pendulum-sign" | "pendulum-sat" => vec![
+            "pendulum-sign" | "pendulum-sign-sampled" | "pendulum-sat" => vec![
                 ("settling", slow),
                 ("|u|", big_u),
                 ("e-folding", slow_observer),

@@ -139,19 +139,19 @@ pub const FIGURES: &[FigureSpec] = &[
     FigureSpec {
         file: "fig02-pendulum-sign-u",
         paper_figure: Some(2),
-        caption: "Fig. 2. The output of the sliding mode controller",
+        caption: "Fig. 2. The output of the sliding mode controller (sampled at 1 kHz, u held between samples)",
         x_label: TIME,
         y_label: "u (N)",
-        series: &[line("pendulum-sign", U, "u", 0, Solid)],
+        series: &[line("pendulum-sign-sampled", U, "u", 0, Solid)],
         legend: Legend::None,
     },
     FigureSpec {
         file: "fig03-pendulum-sign-d-tilde",
         paper_figure: Some(3),
-        caption: "Fig. 3. The approximate error of the disturbance observer",
+        caption: "Fig. 3. The approximate error of the disturbance observer (sampled at 1 kHz)",
         x_label: TIME,
         y_label: D_TILDE_LABEL,
-        series: &[line("pendulum-sign", D_TILDE, "d\u{303}", 0, Solid)],
+        series: &[line("pendulum-sign-sampled", D_TILDE, "d\u{303}", 0, Solid)],
         legend: Legend::None,
     },
     FigureSpec {
@@ -319,6 +319,15 @@ pub const FIGURES: &[FigureSpec] = &[
             line("pendulum-tracking", D, "d", 1, Dashed),
         ],
         legend: Legend::LowerRight,
+    },
+    FigureSpec {
+        file: "fig19-pendulum-sign-continuous-u",
+        paper_figure: None,
+        caption: "Beyond the paper: u of the continuous-time sign-law loop, recorded at the RK4 steps (the switching happens inside the stages; method §11)",
+        x_label: TIME,
+        y_label: "u (N)",
+        series: &[line("pendulum-sign", U, "u", 0, Solid)],
+        legend: Legend::None,
     },
 ];
 

@@ -49,6 +49,7 @@ mod summary;
 mod tee;
 mod ticks;
 pub mod trace;
+pub mod tradeoff;
 
 pub use checks::{Check, ExpectedOutcome};
 pub use figures::{FIGURES, FigureSpec, SeriesSpec};

@@ -19,6 +19,7 @@ mod observer;
 mod record_name;
 mod run;
 mod run_status;
+mod sampling;
 mod spec;
 mod variants;
 
@@ -31,7 +32,8 @@ pub use csv_sink::CsvSink;
 pub use error::{RunFailure, ScenarioError};
 pub use observer::SUPPORTED_EXOSYSTEM_STATES;
 pub use record_name::{MAX_NAME_BYTES, check_record_name};
-pub use run::{LoopVisitor, RowSink, Summary, column_names, run, validate, with_closed_loop};
+pub use run::{LoopVisitor, RowSink, Summary, column_names, run, sampled_column_names, validate, with_closed_loop};
 pub use run_status::{RunOutcome, RunStatus};
+pub use sampling::{MAX_SEED, SampledParts, sampled_parts};
 pub use spec::*;
 pub use variants::VARIANT_NAMES;

@@ -45,6 +45,7 @@ pub mod claim;
 pub mod design;
 pub mod observer_error;
 mod pointwise;
+mod sampled_trajectory;
 mod search;
 pub mod strategies;
 pub mod super_twisting;
@@ -60,13 +61,16 @@ pub use pointwise::{
     DEFAULT_RTOL, LoopPoint, PointError, PointReport, Violation, check_point, check_state, evaluate_with_rate,
     require_real, state_at,
 };
+pub use sampled_trajectory::{
+    SampledRise, SampledTrajectoryReport, SampledTrajectorySettings, check_sampled_trajectory,
+};
 pub use search::{
     Counterexample, Failure, SearchFailed, SearchPassed, ci_config, deterministic_config, find_counterexample,
     point_failure,
 };
 pub use strategies::Region;
 pub use trajectory::{Chattering, Rise, TrajectoryReport, TrajectorySettings, WorstMargin, check_trajectory};
-pub use verify::{VerifyError, VerifyOptions, VerifyReport, verify_scenario};
+pub use verify::{RunCheck, VerifyError, VerifyOptions, VerifyReport, verify_scenario};
 pub use verify_adaptive::{AdaptiveVerifyReport, verify_adaptive_scenario};
 pub use verify_super_twisting::{
     SuperTwistingCounterexample, SuperTwistingPoint, SuperTwistingVerifyReport, verify_super_twisting_scenario,

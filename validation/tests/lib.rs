@@ -10,6 +10,7 @@ mod downstream;
 mod fuzz;
 mod observer_error;
 mod pointwise;
+mod sampled;
 mod scalar_conversion;
 mod super_twisting;
 mod theorem2;
