@@ -6,7 +6,8 @@
 //! spec into a typed, monomorphised [`dobc_core::ClosedLoop`]
 //! ([`with_closed_loop`]) and runs it ([`run`]) into a [`RowSink`] with the
 //! columns of SPEC §8 — for example a [`CsvSink`]. Scenario files: a spec
-//! as TOML ([`to_toml`], [`from_toml`]), with errors naming key and line.
+//! as TOML ([`to_toml`], [`from_toml`]), with errors naming key and line;
+//! one number set by its dotted key path ([`SpecEditor`]).
 
 mod adaptive;
 pub mod atomic_output;
@@ -15,6 +16,7 @@ mod canonical;
 mod config;
 mod csv_sink;
 mod error;
+mod key_path;
 mod record_name;
 mod run;
 mod run_status;
@@ -27,6 +29,7 @@ pub use canonical::{CANONICAL_NAMES, all_canonical, canonical};
 pub use config::{ConfigError, from_toml, load_toml_file, to_toml};
 pub use csv_sink::CsvSink;
 pub use error::{RunFailure, ScenarioError};
+pub use key_path::SpecEditor;
 pub use record_name::{MAX_NAME_BYTES, check_record_name};
 pub use run::{LoopVisitor, RowSink, Summary, column_names, run, validate, with_closed_loop};
 pub use run_status::{RunOutcome, RunStatus};
