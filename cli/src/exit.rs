@@ -8,7 +8,8 @@ pub const EXIT_CODES: &str = "\
 Exit codes:
   0    success: the run completed, the claim holds, every check passes
   1    a run failed (its record is kept and marked failed), a claim fails,
-       or a check against the paper fails
+       a check against the paper fails, or a sweep's success rate is below
+       its --min-success-rate (a sweep's failed samples are results: 0)
   2    usage or input error: a bad flag, value, scenario name or file, or
        work above a limit (nothing was run or written)
   3    no claim to check (dobc verify on a scenario without one)
@@ -20,7 +21,8 @@ Exit codes:
 /// Why a command did not succeed, with the message for standard error.
 #[derive(Debug)]
 pub enum Failure {
-    /// A run or claim failed, or a check against the paper (exit 1).
+    /// A run or claim failed, a check against the paper, or a sweep's
+    /// success rate is below its bound (exit 1).
     Failed(String),
     /// A bad flag, value, name or scenario file, or a work limit (exit 2).
     Usage(String),

@@ -9,6 +9,9 @@
 //!   --dump-config` prints it as TOML.
 //! * `dobc verify NAME` (or `--config FILE.toml`) checks a scenario's
 //!   Lyapunov claim along its run.
+//! * `dobc sweep NAME --samples N --seed S [--vary KEY=LO..HI …]` runs a
+//!   Monte Carlo sweep into `DIR/sweep.csv`, `sweep.md`, `sweep.json`;
+//!   `--shard K/M` and `dobc sweep merge` split it over machines.
 //! * `dobc list` names the canonical scenarios.
 //!
 //! Every output file is written under a temporary name and renamed into
@@ -22,6 +25,7 @@ mod output;
 mod record;
 mod reproduce;
 mod run;
+mod sweep;
 mod verify;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
@@ -43,6 +47,7 @@ Examples:
   dobc run --config mine.toml --out out       a scenario from a file
   dobc verify pendulum-constant-disturbance   check Theorem 1 along the run
   dobc reproduce --out out                    every scenario, figure and summary
+  dobc sweep pendulum-sat --samples 400 --seed 7   Monte Carlo over x(0) and d
 
 Run `dobc help COMMAND` for a command's options.";
 
@@ -64,6 +69,8 @@ enum Command {
     Run(run::RunArgs),
     /// Check a scenario's Lyapunov claim along its run and pointwise around it.
     Verify(verify::VerifyArgs),
+    /// Monte Carlo: run a scenario at sampled initial states, disturbances and parameters (DIR/sweep.csv, .md, .json).
+    Sweep(sweep::SweepArgs),
 }
 
 fn main() -> ExitCode {
@@ -95,6 +102,10 @@ fn main() -> ExitCode {
         Command::Verify(args) => {
             interrupt::install();
             verify::main(&args, &mut out)
+        }
+        Command::Sweep(args) => {
+            interrupt::install();
+            sweep::main(&args, &mut out)
         }
     };
     // A failed write to standard output is an I/O error unless the command

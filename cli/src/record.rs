@@ -21,6 +21,7 @@ pub struct Progress {
     enabled: bool,
     total: f64,
     calls: u64,
+    stride: u64,
 }
 
 impl Progress {
@@ -38,13 +39,21 @@ impl Progress {
             enabled: io::stderr().is_terminal() && total.is_finite() && total > 0.0,
             total,
             calls: 0,
+            stride: 256,
         }
+    }
+
+    /// Looks at the clock every `stride`-th update only (default 256: an
+    /// update per row of a run; 1 for an update per sample of a sweep).
+    pub fn with_stride(mut self, stride: u64) -> Self {
+        self.stride = stride.max(1);
+        self
     }
 
     /// The work has reached `done` of the total.
     pub fn update(&mut self, done: f64) {
         self.calls += 1;
-        if !self.enabled || self.calls % 256 != 0 {
+        if !self.enabled || self.calls % self.stride != 0 {
             return;
         }
         let fraction = (done / self.total).clamp(0.0, 1.0);

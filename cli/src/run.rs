@@ -6,7 +6,7 @@ use crate::output::Out;
 use crate::record::RecordSink;
 use crate::{errln, outln};
 use dobc_core::{EvalError, SimError};
-use dobc_scenarios::{AtomicFile, IntegratorSpec, RunStatus, ScenarioError, ScenarioSpec, Summary};
+use dobc_scenarios::{AtomicFile, IntegratorSpec, RunStatus, ScenarioError, ScenarioSpec, SpecEditor, Summary};
 use std::path::PathBuf;
 
 const AFTER_HELP: &str = "\
@@ -29,6 +29,7 @@ renamed into place: an interrupted run leaves an earlier record untouched.
 Examples:
   dobc run pendulum-sat --out out
   dobc run pendulum-sat --x0 -0.2,0.1 --t-end 10
+  dobc run pendulum-sat --set 'truth.disturbance[0].amplitude=0.5' --set plant.pole_mass=0.2
   dobc run gyro-adaptive --record-every 10 --out out
   dobc run pendulum-sat --dump-config > mine.toml
   dobc run --config mine.toml --out out";
@@ -67,6 +68,18 @@ pub struct RunArgs {
     /// Refuse records estimated larger than this (GB, 10^9 bytes).
     #[arg(long, value_name = "GB", default_value_t = DEFAULT_MAX_RECORD_GB, allow_hyphen_values = true, value_parser = crate::number)]
     max_record_gb: f64,
+    /// Set one number of the scenario by its dotted key path, e.g. --set 'x0[0]=-0.3' --set controller.eta=2 (repeatable; after the other overrides).
+    #[arg(long, value_name = "KEY=VALUE", allow_hyphen_values = true, value_parser = parse_set)]
+    set: Vec<(String, f64)>,
+}
+
+/// `KEY=VALUE` of `--set`.
+fn parse_set(s: &str) -> Result<(String, f64), String> {
+    let (key, value) = s
+        .split_once('=')
+        .ok_or_else(|| format!("`{s}`: expected KEY=VALUE, e.g. 'x0[0]=-0.3'"))?;
+    let v = crate::number(value)?;
+    Ok((key.trim().to_string(), v))
 }
 
 fn apply_overrides(spec: &mut ScenarioSpec, args: &RunArgs) -> Result<(), Failure> {
@@ -87,6 +100,13 @@ fn apply_overrides(spec: &mut ScenarioSpec, args: &RunArgs) -> Result<(), Failur
     }
     if let Some(x0) = &args.x0 {
         spec.x0 = x0.clone();
+    }
+    if !args.set.is_empty() {
+        let pairs: Vec<(&str, f64)> = args.set.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+        let editor = SpecEditor::new(spec).map_err(|e| Failure::Usage(e.to_string()))?;
+        *spec = editor
+            .with_values(&pairs)
+            .map_err(|e| Failure::Usage(format!("--set: {e}")))?;
     }
     Ok(())
 }

@@ -32,6 +32,7 @@ pub mod figures;
 mod font;
 pub mod metrics;
 mod summary;
+pub mod sweep;
 mod tee;
 
 pub use checks::{Check, ExpectedOutcome};

@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 /// A number with about four significant digits (`—` when undefined).
-fn num(v: Option<f64>) -> String {
+pub(crate) fn num(v: Option<f64>) -> String {
     let Some(v) = v else { return "—".into() };
     if v == 0.0 {
         return "0".into();

@@ -1,0 +1,183 @@
+//! The sweep's figures, drawn through the crate's figure entry point
+//! ([`crate::figures::render`]), so they look like `reproduce`'s:
+//!
+//! * `sweep-histogram`: the histogram of the ranking metric over the
+//!   completed samples ([`super::HISTOGRAM_BINS`] bins, drawn as a step
+//!   curve);
+//! * `sweep-by-KEY`, one per varied key: the worst and the mean ranking
+//!   metric of the completed samples in each tenth of the key's range (all
+//!   other keys varying), at the bins' centres.
+
+use super::report::{FigureOutcome, Histogram, SweepReport};
+use super::{METRICS, SweepDefinition};
+use crate::figures::{self, Dash, FigureSpec, Legend, Quantity, SeriesSpec, Trace};
+use dobc_scenarios::RowSink;
+use std::collections::HashMap;
+use std::path::Path;
+
+/// A string for the figure table, which holds `&'static str` (it is a
+/// constant table for `reproduce`): a sweep leaks a few short labels per
+/// figure, once per call.
+fn leak(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
+}
+
+/// An empty trace of named columns, fed row by row like a run's record.
+fn trace(columns: &[&str], rows: &[Vec<Option<f64>>]) -> Result<Trace, String> {
+    let mut t = Trace::default();
+    let names: Vec<String> = columns.iter().map(|c| c.to_string()).collect();
+    t.columns(&names).map_err(|e| e.to_string())?;
+    for r in rows {
+        t.row(r).map_err(|e| e.to_string())?;
+    }
+    Ok(t)
+}
+
+/// A file-stem form of `key`: letters, digits and `_`, the rest `-`.
+fn stem(key: &str) -> String {
+    let mut s = String::new();
+    for c in key.chars() {
+        if c.is_ascii_alphanumeric() || c == '_' {
+            s.push(c);
+        } else if !s.ends_with('-') {
+            s.push('-');
+        }
+    }
+    s.trim_matches('-').to_string()
+}
+
+fn outcome(fig: &FigureSpec, traces: &HashMap<String, Trace>, dir: &Path) -> FigureOutcome {
+    let result = figures::render(fig, traces, dir).map(|paths| {
+        paths
+            .iter()
+            .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+            .collect()
+    });
+    FigureOutcome {
+        file: fig.file.to_string(),
+        caption: fig.caption.to_string(),
+        result,
+    }
+}
+
+/// Draws the figures of `report` into `dir`.
+pub(crate) fn draw(
+    report: &SweepReport,
+    definition: &SweepDefinition,
+    histogram: Option<&Histogram>,
+    dir: &Path,
+) -> Vec<FigureOutcome> {
+    let rank = definition.rank_index().unwrap_or(0);
+    let metric = METRICS[rank];
+    let mut out = Vec::new();
+    if let Some(h) = histogram {
+        let n = h.counts.len();
+        let edge = |i: usize| {
+            if i == n {
+                h.hi
+            } else {
+                h.lo + (h.hi - h.lo) * i as f64 / n as f64
+            }
+        };
+        let mut rows = vec![vec![Some(h.lo), Some(0.0)]];
+        for (i, c) in h.counts.iter().enumerate() {
+            rows.push(vec![Some(edge(i)), Some(*c as f64)]);
+            rows.push(vec![Some(edge(i + 1)), Some(*c as f64)]);
+        }
+        rows.push(vec![Some(h.hi), Some(0.0)]);
+        let fig = FigureSpec {
+            file: "sweep-histogram",
+            paper_figure: None,
+            caption: leak(format!(
+                "Sweep of {}: {} over the {} completed samples of {}",
+                definition.spec.name, metric.name, report.completed, report.samples
+            )),
+            x_label: metric.label,
+            y_label: "completed samples (count)",
+            series: Vec::leak(vec![SeriesSpec {
+                scenario: "histogram",
+                x: Quantity::Column("value"),
+                y: Quantity::Column("count"),
+                label: leak(format!("{} samples per bin", metric.name)),
+                color: 0,
+                dash: Dash::Solid,
+            }]),
+            legend: Legend::UpperRight,
+        };
+        match trace(&["value", "count"], &rows) {
+            Ok(t) => out.push(outcome(&fig, &HashMap::from([("histogram".to_string(), t)]), dir)),
+            Err(e) => out.push(FigureOutcome {
+                file: fig.file.into(),
+                caption: fig.caption.into(),
+                result: Err(e),
+            }),
+        }
+    }
+    let mut stems: Vec<String> = Vec::new();
+    for (i, k) in report.by_range.iter().enumerate() {
+        if k.bins.iter().all(|b| b.worst.is_none()) {
+            continue;
+        }
+        let mut file = format!("sweep-by-{}", stem(&k.key));
+        if stems.contains(&file) {
+            file = format!("{file}-{i}");
+        }
+        stems.push(file.clone());
+        let rows: Vec<Vec<Option<f64>>> = k
+            .bins
+            .iter()
+            .filter(|b| b.worst.is_some())
+            .map(|b| vec![Some(0.5 * (b.lo + b.hi)), b.worst, b.mean])
+            .collect();
+        let fig = FigureSpec {
+            file: leak(file),
+            paper_figure: None,
+            caption: leak(format!(
+                "Sweep of {}: {} of the completed samples against {} (other keys varying)",
+                definition.spec.name, metric.name, k.key
+            )),
+            x_label: leak(format!("{} (bin centre)", k.key)),
+            y_label: metric.label,
+            series: Vec::leak(vec![
+                SeriesSpec {
+                    scenario: "bins",
+                    x: Quantity::Column("value"),
+                    y: Quantity::Column("worst"),
+                    label: "worst in the bin",
+                    color: 1,
+                    dash: Dash::Solid,
+                },
+                SeriesSpec {
+                    scenario: "bins",
+                    x: Quantity::Column("value"),
+                    y: Quantity::Column("mean"),
+                    label: "mean in the bin",
+                    color: 0,
+                    dash: Dash::Dashed,
+                },
+            ]),
+            legend: Legend::UpperRight,
+        };
+        match trace(&["value", "worst", "mean"], &rows) {
+            Ok(t) => out.push(outcome(&fig, &HashMap::from([("bins".to_string(), t)]), dir)),
+            Err(e) => out.push(FigureOutcome {
+                file: fig.file.into(),
+                caption: fig.caption.into(),
+                result: Err(e),
+            }),
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stems_are_plain() {
+        assert_eq!(stem("x0[0]"), "x0-0");
+        assert_eq!(stem("truth.disturbance[1].amplitude"), "truth-disturbance-1-amplitude");
+        assert_eq!(stem("plant.pole_mass"), "plant-pole_mass");
+    }
+}
