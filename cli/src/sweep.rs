@@ -231,7 +231,11 @@ fn sweep_main(args: &SweepRunArgs, out: &mut Out) -> Result<(), Failure> {
         },
     };
     let default = args.vary.is_empty();
-    let vary = if default { default_ranges(&spec) } else { args.vary.clone() };
+    let vary = if default {
+        default_ranges(&spec)
+    } else {
+        args.vary.clone()
+    };
     if vary.is_empty() {
         return Err(Failure::Usage(format!(
             "`{}` has no default ranges (no state, no disturbance term): give --vary KEY=LO..HI",

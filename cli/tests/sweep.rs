@@ -39,7 +39,9 @@ fn sweep(dir: &Path, args: &[&str]) -> Output {
 
 /// The words of a command as printed (single-quoted words, no spaces inside).
 fn words(cmd: &str) -> Vec<String> {
-    cmd.split_whitespace().map(|w| w.trim_matches('\'').to_string()).collect()
+    cmd.split_whitespace()
+        .map(|w| w.trim_matches('\'').to_string())
+        .collect()
 }
 
 #[test]
@@ -51,7 +53,13 @@ fn default_ranges_sweep_and_the_worst_sample_reruns_alone() {
     let t = text(&out);
     assert_eq!(out.status.code(), Some(0), "{t}");
     assert!(t.contains("10 samples, seed 7: 10 completed (100.00 %)"), "{t}");
-    for f in ["sweep.csv", "sweep.md", "sweep.json", "sweep-worst.toml", "sweep-histogram.svg"] {
+    for f in [
+        "sweep.csv",
+        "sweep.md",
+        "sweep.json",
+        "sweep-worst.toml",
+        "sweep-histogram.svg",
+    ] {
         assert!(dir.join("s").join(f).exists(), "{f}: {t}");
     }
     let header = std::fs::read_to_string(dir.join("s/sweep.csv")).unwrap();
@@ -59,11 +67,21 @@ fn default_ranges_sweep_and_the_worst_sample_reruns_alone() {
     // The printed rerun command writes the worst sample's full record, whose
     // max |u| is the sweep's.
     let line = t.lines().find(|l| l.starts_with("worst: sample ")).unwrap();
-    let sample: u64 = line["worst: sample ".len()..].split(',').next().unwrap().parse().unwrap();
+    let sample: u64 = line["worst: sample ".len()..]
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
     let cmd = line.split("rerun it alone: ").nth(1).unwrap();
     let w = words(cmd);
     assert_eq!(&w[..4], ["dobc", "run", "--config", cfg]);
-    let rerun = dobc().args(&w[1..]).args(["--out", "rerun"]).current_dir(&dir).output().unwrap();
+    let rerun = dobc()
+        .args(&w[1..])
+        .args(["--out", "rerun"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
     assert!(rerun.status.success(), "{}", text(&rerun));
     let row = header
         .lines()
@@ -111,7 +129,10 @@ fn shards_through_the_cli_merge_into_the_whole_sweep() {
     for k in 1..=3 {
         let shard = format!("{k}/3");
         let out = format!("part-{k}");
-        let o = sweep(&dir, &[&common[..], &["--threads", "1", "--shard", &shard, "--out", &out]].concat());
+        let o = sweep(
+            &dir,
+            &[&common[..], &["--threads", "1", "--shard", &shard, "--out", &out]].concat(),
+        );
         assert!(o.status.success(), "{}", text(&o));
         assert!(text(&o).contains(&format!("shard {k}/3")), "{}", text(&o));
     }
@@ -135,17 +156,76 @@ fn bad_input_and_work_above_the_limit_exit_2_naming_the_flag() {
     let dir = temp_dir("bad");
     let cases: &[(&[&str], &str)] = &[
         (&["pendulum-sat", "--seed", "1"], "--samples"),
-        (&["pendulum-sat", "--samples", "0", "--seed", "1"], "must be a whole number >= 1"),
-        (&["pendulum-sat", "--samples", "5", "--seed", "1", "--vary", "x0[0]=2..1"], "LO must be <= HI"),
-        (&["pendulum-sat", "--samples", "5", "--seed", "1", "--vary", "plant.nope=0..1"], "unknown field `nope`"),
-        (&["pendulum-sat", "--samples", "5", "--seed", "1", "--vary", "plant.pole_mass=-1..1"], "plant.pole_mass"),
-        (&["pendulum-sat", "--samples", "5", "--seed", "1", "--shard", "3/2"], "K must be 1"),
-        (&["pendulum-sat", "--samples", "2", "--seed", "1", "--shard", "1/3"], "more shards than samples"),
-        (&["pendulum-sat", "--samples", "5", "--seed", "1", "--rank-by", "nope"], "--rank-by nope"),
-        (&["pendulum-sat", "--samples", "5", "--seed", "1", "--min-success-rate", "2"], "between 0 and 1"),
+        (
+            &["pendulum-sat", "--samples", "0", "--seed", "1"],
+            "must be a whole number >= 1",
+        ),
+        (
+            &["pendulum-sat", "--samples", "5", "--seed", "1", "--vary", "x0[0]=2..1"],
+            "LO must be <= HI",
+        ),
+        (
+            &[
+                "pendulum-sat",
+                "--samples",
+                "5",
+                "--seed",
+                "1",
+                "--vary",
+                "plant.nope=0..1",
+            ],
+            "unknown field `nope`",
+        ),
+        (
+            &[
+                "pendulum-sat",
+                "--samples",
+                "5",
+                "--seed",
+                "1",
+                "--vary",
+                "plant.pole_mass=-1..1",
+            ],
+            "plant.pole_mass",
+        ),
+        (
+            &["pendulum-sat", "--samples", "5", "--seed", "1", "--shard", "3/2"],
+            "K must be 1",
+        ),
+        (
+            &["pendulum-sat", "--samples", "2", "--seed", "1", "--shard", "1/3"],
+            "more shards than samples",
+        ),
+        (
+            &["pendulum-sat", "--samples", "5", "--seed", "1", "--rank-by", "nope"],
+            "--rank-by nope",
+        ),
+        (
+            &[
+                "pendulum-sat",
+                "--samples",
+                "5",
+                "--seed",
+                "1",
+                "--min-success-rate",
+                "2",
+            ],
+            "between 0 and 1",
+        ),
         (&["nope", "--samples", "5", "--seed", "1"], "unknown scenario `nope`"),
         (&["pendulum-sat", "--samples", "100000", "--seed", "1"], "--max-steps"),
-        (&["pendulum-sat", "--samples", "5", "--seed", "1", "--vary", "t_end=1..1e6"], "--max-steps"),
+        (
+            &[
+                "pendulum-sat",
+                "--samples",
+                "5",
+                "--seed",
+                "1",
+                "--vary",
+                "t_end=1..1e6",
+            ],
+            "--max-steps",
+        ),
         (&["merge", "--out", "x"], "DIR"),
         (&["merge", "nowhere", "--out", "x"], "did not finish"),
     ];
@@ -158,7 +238,18 @@ fn bad_input_and_work_above_the_limit_exit_2_naming_the_flag() {
     }
     assert!(!dir.join("o").exists(), "nothing is written for refused input");
     // The step estimate is at the longest end of the ranges.
-    let o = sweep(&dir, &["pendulum-sat", "--samples", "50", "--seed", "1", "--vary", "integrator.dt=1e-6..1e-3"]);
+    let o = sweep(
+        &dir,
+        &[
+            "pendulum-sat",
+            "--samples",
+            "50",
+            "--seed",
+            "1",
+            "--vary",
+            "integrator.dt=1e-6..1e-3",
+        ],
+    );
     let t = text(&o);
     assert_eq!(o.status.code(), Some(2), "{t}");
     assert!(t.contains("50 samples of up to 30000000 integration steps"), "{t}");
@@ -170,14 +261,29 @@ fn failed_samples_are_results_unless_a_success_rate_is_required() {
     let cfg = short_scenario(&dir, "3.0");
     let cfg = cfg.to_str().unwrap();
     let args = [
-        "--config", cfg, "--samples", "8", "--seed", "5", "--vary", "x0[0]=1.4..1.5", "--vary", "x0[1]=1..2",
+        "--config",
+        cfg,
+        "--samples",
+        "8",
+        "--seed",
+        "5",
+        "--vary",
+        "x0[0]=1.4..1.5",
+        "--vary",
+        "x0[1]=1..2",
     ];
     let o = sweep(&dir, &[&args[..], &["--out", "a"]].concat());
     let t = text(&o);
     assert_eq!(o.status.code(), Some(0), "{t}");
-    assert!(t.contains("0 completed (0.00 %), 8 failed, 0 invalid (lost-control-authority: 8)"), "{t}");
+    assert!(
+        t.contains("0 completed (0.00 %), 8 failed, 0 invalid (lost-control-authority: 8)"),
+        "{t}"
+    );
     assert!(t.contains("worst: sample ") && t.contains("failed at t = "), "{t}");
-    let o = sweep(&dir, &[&args[..], &["--min-success-rate", "0.5", "--out", "b"]].concat());
+    let o = sweep(
+        &dir,
+        &[&args[..], &["--min-success-rate", "0.5", "--out", "b"]].concat(),
+    );
     assert_eq!(o.status.code(), Some(1), "{}", text(&o));
     assert!(text(&o).contains("below --min-success-rate 0.5"), "{}", text(&o));
     assert!(dir.join("b/sweep.csv").exists(), "the outputs are written all the same");
@@ -187,11 +293,34 @@ fn failed_samples_are_results_unless_a_success_rate_is_required() {
 fn sigint_discards_the_unfinished_sweep_and_keeps_the_earlier_one() {
     let dir = temp_dir("sigint");
     let cfg = short_scenario(&dir, "0.2");
-    let first = sweep(&dir, &["--config", cfg.to_str().unwrap(), "--samples", "3", "--seed", "1", "--out", "s"]);
+    let first = sweep(
+        &dir,
+        &[
+            "--config",
+            cfg.to_str().unwrap(),
+            "--samples",
+            "3",
+            "--seed",
+            "1",
+            "--out",
+            "s",
+        ],
+    );
     assert!(first.status.success(), "{}", text(&first));
     let earlier = std::fs::read(dir.join("s/sweep.csv")).unwrap();
     let mut child = dobc()
-        .args(["sweep", "pendulum-sat", "--samples", "100000", "--seed", "2", "--max-steps", "1e10", "--out", "s"])
+        .args([
+            "sweep",
+            "pendulum-sat",
+            "--samples",
+            "100000",
+            "--seed",
+            "2",
+            "--max-steps",
+            "1e10",
+            "--out",
+            "s",
+        ])
         .current_dir(&dir)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -211,12 +340,18 @@ fn sigint_discards_the_unfinished_sweep_and_keeps_the_earlier_one() {
         assert!(start.elapsed() < Duration::from_secs(120), "no staging folder appeared");
         std::thread::sleep(Duration::from_millis(20));
     }
-    let s = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    let s = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
     assert!(s.success());
     let out = child.wait_with_output().unwrap();
     let t = text(&out);
     assert_eq!(out.status.code(), Some(130), "{t}");
-    assert!(t.contains("interrupted by SIGINT") && t.contains("discarded the unfinished output"), "{t}");
+    assert!(
+        t.contains("interrupted by SIGINT") && t.contains("discarded the unfinished output"),
+        "{t}"
+    );
     assert_eq!(std::fs::read(dir.join("s/sweep.csv")).unwrap(), earlier);
     let hidden: Vec<String> = std::fs::read_dir(dir.join("s"))
         .unwrap()

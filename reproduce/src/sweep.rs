@@ -44,8 +44,8 @@ pub use definition::{
 pub use merge::merge;
 pub use ordered::{REORDER_WINDOW_PER_THREAD, run_in_order};
 pub use report::{
-    BinOutcome, CaseReport, FigureOutcome, HISTOGRAM_BINS, KeyValue, MetricStats, RANGE_BINS, RangeOutcomes, SweepReport,
-    markdown, rerun_command, sweep_command,
+    BinOutcome, CaseReport, FigureOutcome, HISTOGRAM_BINS, KeyValue, MetricStats, RANGE_BINS, RangeOutcomes,
+    SweepReport, markdown, rerun_command, sweep_command,
 };
 pub use sample::{SampleOutcome, SampleRow, error_class};
 pub use sampling::draw;

@@ -72,10 +72,19 @@ fn the_same_seed_gives_the_same_files_on_any_thread_count_and_merged_shards_give
         outputs.push(files(&dir));
     }
     let names: Vec<&str> = outputs[0].iter().map(|(n, _)| n.as_str()).collect();
-    for want in ["sweep.csv", "sweep.json", "sweep.md", "sweep-worst.toml", "sweep-histogram.png"] {
+    for want in [
+        "sweep.csv",
+        "sweep.json",
+        "sweep.md",
+        "sweep-worst.toml",
+        "sweep-histogram.png",
+    ] {
         assert!(names.contains(&want), "{want} missing from {names:?}");
     }
-    assert!(!names.iter().any(|n| n.starts_with('.')), "a temporary is left: {names:?}");
+    assert!(
+        !names.iter().any(|n| n.starts_with('.')),
+        "a temporary is left: {names:?}"
+    );
     assert!(outputs[1] == outputs[0], "2 threads differ from 1");
     assert!(outputs[2] == outputs[0], "4 threads differ from 1");
 
@@ -83,7 +92,11 @@ fn the_same_seed_gives_the_same_files_on_any_thread_count_and_merged_shards_give
     let csv = std::fs::read_to_string(base.join("t1/sweep.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 37);
-    assert!(lines[0].starts_with("sample,x0[0],x0[1],truth.disturbance[0].amplitude,outcome,"), "{}", lines[0]);
+    assert!(
+        lines[0].starts_with("sample,x0[0],x0[1],truth.disturbance[0].amplitude,outcome,"),
+        "{}",
+        lines[0]
+    );
     for (i, l) in lines[1..].iter().enumerate() {
         let f: Vec<&str> = l.split(',').collect();
         assert_eq!(f[0], i.to_string());
@@ -107,7 +120,10 @@ fn the_same_seed_gives_the_same_files_on_any_thread_count_and_merged_shards_give
     let report = merge(&shard_dirs, &merged).unwrap();
     assert_eq!(report.shard, None);
     let merged_files = files(&merged);
-    assert!(merged_files == outputs[0], "the merged folder differs from the single-machine one");
+    assert!(
+        merged_files == outputs[0],
+        "the merged folder differs from the single-machine one"
+    );
 }
 
 #[test]
@@ -126,7 +142,10 @@ fn the_summary_counts_the_rows_and_names_the_worst_case_and_how_to_rerun_it() {
     let failed = csv.lines().filter(|l| l.contains(",failed,")).count() as u64;
     let completed = csv.lines().filter(|l| l.contains(",completed,")).count() as u64;
     assert_eq!((r.failed, r.completed), (failed, completed));
-    assert!(failed > 0 && completed > 0, "want both outcomes: {failed} failed, {completed} completed");
+    assert!(
+        failed > 0 && completed > 0,
+        "want both outcomes: {failed} failed, {completed} completed"
+    );
     assert_eq!(r.failures_by_class.get("lost-control-authority"), Some(&failed));
     let w = r.worst.as_ref().unwrap();
     assert_eq!(w.outcome, SampleOutcome::Failed);
@@ -137,7 +156,11 @@ fn the_summary_counts_the_rows_and_names_the_worst_case_and_how_to_rerun_it() {
         .map(|l| l.split(',').nth(6).unwrap().parse::<f64>().unwrap())
         .fold(f64::INFINITY, f64::min);
     assert_eq!(w.t_last, Some(soonest));
-    assert!(w.rerun.starts_with("dobc run pendulum-sat --set 'x0[0]="), "{}", w.rerun);
+    assert!(
+        w.rerun.starts_with("dobc run pendulum-sat --set 'x0[0]="),
+        "{}",
+        w.rerun
+    );
     assert!(r.worst_completed.as_ref().unwrap().outcome == SampleOutcome::Completed);
     // The worst sample's scenario file is that sample.
     let worst = dobc_scenarios::load_toml_file(&dir.join("sweep-worst.toml")).unwrap();
@@ -165,14 +188,22 @@ fn bad_merge_inputs_are_refused_naming_what_is_wrong() {
 
     let e = err(&dirs[..2], &out);
     assert!(e.contains("shard 3/3 missing"), "{e}");
-    let e = err(&[dirs[0].clone(), dirs[1].clone(), dirs[1].clone(), dirs[2].clone()], &out);
+    let e = err(
+        &[dirs[0].clone(), dirs[1].clone(), dirs[1].clone(), dirs[2].clone()],
+        &out,
+    );
     assert!(e.contains("shard 2/3 is given twice"), "{e}");
     let e = err(&dirs, &dirs[0]);
     assert!(e.contains("is one of the shard folders"), "{e}");
 
     // A shard of another seed, another range, another shard count.
     let other = base.join("seed");
-    run(&SweepPlan::new(definition(6, 2, 0.5)).unwrap(), Shard::new(2, 3).unwrap(), 1, &other);
+    run(
+        &SweepPlan::new(definition(6, 2, 0.5)).unwrap(),
+        Shard::new(2, 3).unwrap(),
+        1,
+        &other,
+    );
     let e = err(&[dirs[0].clone(), other.clone(), dirs[2].clone()], &out);
     assert!(e.contains("--seed 2 vs --seed 1"), "{e}");
     let mut d = definition(6, 1, 0.5);
@@ -194,7 +225,10 @@ fn bad_merge_inputs_are_refused_naming_what_is_wrong() {
     let cut: Vec<&str> = text.lines().collect();
     std::fs::write(&csv, cut[..cut.len() - 1].join("\n") + "\n").unwrap();
     let e = err(&dirs, &out);
-    assert!(e.contains("shard 2/3 must hold samples 2 to 3") && e.contains("truncated"), "{e}");
+    assert!(
+        e.contains("shard 2/3 must hold samples 2 to 3") && e.contains("truncated"),
+        "{e}"
+    );
     std::fs::write(&csv, text.replacen("\n3,", "\n4,", 1)).unwrap();
     let e = err(&dirs, &out);
     assert!(e.contains("sample 4 in shard 2/3"), "{e}");
@@ -214,7 +248,12 @@ fn a_plan_refuses_keys_that_are_not_numbers_of_the_scenario_and_ranges_out_of_bo
     assert!(with("x0[3]", 0.0, 1.0).contains("has 2 entries"));
     assert!(with("integrator.dt", 1e-4, 1e-3).is_empty(), "a valid range");
     let mut d = definition(0, 1, 1.0);
-    assert!(SweepPlan::new(d.clone()).err().unwrap_or_default().contains("--samples 0"));
+    assert!(
+        SweepPlan::new(d.clone())
+            .err()
+            .unwrap_or_default()
+            .contains("--samples 0")
+    );
     d.samples = 3;
     d.rank_by = "nope".into();
     assert!(SweepPlan::new(d).err().unwrap_or_default().contains("--rank-by nope"));

@@ -35,7 +35,8 @@ enum Segment {
 
 /// Splits `a.b[0].c` into its segments, refusing malformed paths.
 fn parse_path(key: &str) -> Result<Vec<Segment>, ScenarioError> {
-    let bad = |why: &str| ScenarioError::invalid(key, format!("not a key path ({why}); e.g. `controller.eta`, `x0[0]`"));
+    let bad =
+        |why: &str| ScenarioError::invalid(key, format!("not a key path ({why}); e.g. `controller.eta`, `x0[0]`"));
     if key.is_empty() {
         return Err(bad("empty"));
     }
@@ -49,7 +50,10 @@ fn parse_path(key: &str) -> Result<Vec<Segment>, ScenarioError> {
             return Err(bad("an empty segment"));
         }
         if !name.is_empty() {
-            if !name.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-') {
+            if !name
+                .bytes()
+                .all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-')
+            {
                 return Err(bad("a key has characters other than letters, digits, `_` and `-`"));
             }
             out.push(Segment::Key(name.to_string()));
@@ -122,7 +126,10 @@ impl SpecEditor {
         }
         let keys = values.iter().map(|(k, _)| *k).collect::<Vec<_>>().join(", ");
         let spec: ScenarioSpec = doc.try_into().map_err(|e: toml::de::Error| {
-            ScenarioError::invalid(keys.clone(), format!("not a scenario with this key set: {}", e.message()))
+            ScenarioError::invalid(
+                keys.clone(),
+                format!("not a scenario with this key set: {}", e.message()),
+            )
         })?;
         validate(&spec)?;
         Ok(spec)

@@ -73,7 +73,9 @@ fn difference(a: &SweepDefinition, b: &SweepDefinition) -> Option<String> {
 /// shard's; `out` being one of the shard folders.
 pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<SweepReport, SweepError> {
     if dirs.is_empty() {
-        return Err(SweepError::Input("merge needs the shard folders: dobc sweep merge DIR… --out DIR".into()));
+        return Err(SweepError::Input(
+            "merge needs the shard folders: dobc sweep merge DIR… --out DIR".into(),
+        ));
     }
     let mut shards: Vec<(Shard, &PathBuf, SweepDefinition)> = Vec::new();
     for dir in dirs {

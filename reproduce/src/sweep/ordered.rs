@@ -123,9 +123,7 @@ pub fn run_in_order<R: Send>(
             } else if joined.is_err() {
                 result = Err(std::io::Error::other("a worker thread panicked"));
             } else if want < end {
-                result = Err(std::io::Error::other(format!(
-                    "the workers stopped before item {want}"
-                )));
+                result = Err(std::io::Error::other(format!("the workers stopped before item {want}")));
             }
         }
         result
@@ -163,7 +161,11 @@ mod tests {
             assert_eq!(got, (5..205).collect::<Vec<_>>(), "{threads} threads");
             // Computed but not yet emitted: never more than the window.
             let bound = REORDER_WINDOW_PER_THREAD * threads as u64;
-            assert!(most.load(Ordering::SeqCst) <= bound, "{} > {bound}", most.load(Ordering::SeqCst));
+            assert!(
+                most.load(Ordering::SeqCst) <= bound,
+                "{} > {bound}",
+                most.load(Ordering::SeqCst)
+            );
         }
         Ok(())
     }
@@ -178,7 +180,13 @@ mod tests {
                 done.fetch_add(1, Ordering::SeqCst);
                 i
             },
-            |i, _| if i == 20 { Err(std::io::Error::other("disk full")) } else { Ok(()) },
+            |i, _| {
+                if i == 20 {
+                    Err(std::io::Error::other("disk full"))
+                } else {
+                    Ok(())
+                }
+            },
         );
         assert_eq!(r.map_err(|e| e.to_string()), Err("disk full".to_string()));
         assert!(done.load(Ordering::SeqCst) < 100, "{}", done.load(Ordering::SeqCst));

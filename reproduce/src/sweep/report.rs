@@ -220,7 +220,9 @@ pub(crate) fn scan(
         line += 1;
         if line == 1 {
             let got: Vec<&str> = record.iter().collect();
-            let mut want = csv::ReaderBuilder::new().has_headers(false).from_reader(header.as_bytes());
+            let mut want = csv::ReaderBuilder::new()
+                .has_headers(false)
+                .from_reader(header.as_bytes());
             let want: Vec<String> = want
                 .records()
                 .next()
@@ -230,7 +232,10 @@ pub(crate) fn scan(
             if got != want {
                 return Err(bad(
                     1,
-                    format!("the header is not this sweep's (`{}`, expected `{header}`)", got.join(",")),
+                    format!(
+                        "the header is not this sweep's (`{}`, expected `{header}`)",
+                        got.join(",")
+                    ),
                 ));
             }
             continue;
@@ -425,7 +430,11 @@ pub(crate) fn summarise(
         completed,
         failed,
         invalid,
-        success_rate: if samples > 0 { completed as f64 / samples as f64 } else { 0.0 },
+        success_rate: if samples > 0 {
+            completed as f64 / samples as f64
+        } else {
+            0.0
+        },
         failures_by_class: classes,
         metrics: METRICS
             .iter()
@@ -454,7 +463,11 @@ pub(crate) fn summarise(
                         let w = (r.hi - r.lo) / RANGE_BINS as f64;
                         BinOutcome {
                             lo: r.lo + w * i as f64,
-                            hi: if i + 1 == RANGE_BINS { r.hi } else { r.lo + w * (i + 1) as f64 },
+                            hi: if i + 1 == RANGE_BINS {
+                                r.hi
+                            } else {
+                                r.lo + w * (i + 1) as f64
+                            },
                             samples: n,
                             completed: c,
                             worst: (run.samples > 0).then_some(run.max),
@@ -496,7 +509,11 @@ fn describe_case(s: &mut String, c: &CaseReport, rank_by: &str) {
     if let Some(e) = &c.error {
         let _ = writeln!(s, "\nError: {e}");
     }
-    let _ = writeln!(s, "\nRerun it alone (writes its full record):\n\n```sh\n{}\n```\n", c.rerun);
+    let _ = writeln!(
+        s,
+        "\nRerun it alone (writes its full record):\n\n```sh\n{}\n```\n",
+        c.rerun
+    );
 }
 
 /// The report as Markdown.

@@ -157,7 +157,13 @@ impl SampleRow {
         let metrics = |settled: bool| {
             METRICS
                 .iter()
-                .map(|c| if !settled && c.name == "settling_time" { None } else { (c.get)(&m) })
+                .map(|c| {
+                    if !settled && c.name == "settling_time" {
+                        None
+                    } else {
+                        (c.get)(&m)
+                    }
+                })
                 .collect()
         };
         match result {
@@ -251,12 +257,15 @@ impl SampleRow {
             values.push(opt(i)?.ok_or_else(|| format!("field {} (a drawn value) is empty", i + 1))?);
         }
         let at = 1 + keys;
-        let outcome =
-            SampleOutcome::parse(field(at)).ok_or_else(|| format!("outcome `{}` is not one of completed, failed, invalid", field(at)))?;
+        let outcome = SampleOutcome::parse(field(at))
+            .ok_or_else(|| format!("outcome `{}` is not one of completed, failed, invalid", field(at)))?;
         let text = |i: usize| (!field(i).is_empty()).then(|| field(i).to_string());
         let steps = match field(at + 3) {
             "" => None,
-            s => Some(s.parse::<u64>().map_err(|_| format!("steps `{s}` is not a whole number"))?),
+            s => Some(
+                s.parse::<u64>()
+                    .map_err(|_| format!("steps `{s}` is not a whole number"))?,
+            ),
         };
         let metrics = (0..METRICS.len()).map(|j| opt(at + 4 + j)).collect::<Result<_, _>>()?;
         Ok(SampleRow {
@@ -295,16 +304,16 @@ mod tests {
             error_class: Some("lost-control-authority".into()),
             t_last: Some(2.089),
             steps: Some(2090),
-            metrics: (0..METRICS.len()).map(|i| (i % 3 != 0).then_some(i as f64 * 0.1)).collect(),
+            metrics: (0..METRICS.len())
+                .map(|i| (i % 3 != 0).then_some(i as f64 * 0.1))
+                .collect(),
             error: Some("lost control authority at t = 2.09: x = [1.5, \"2\"]".into()),
         };
         let line = row.to_line();
-        let mut reader = csv::ReaderBuilder::new().has_headers(false).from_reader(line.as_bytes());
-        let rec = reader
-            .records()
-            .next()
-            .ok_or("no record")?
-            .map_err(|e| e.to_string())?;
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(false)
+            .from_reader(line.as_bytes());
+        let rec = reader.records().next().ok_or("no record")?.map_err(|e| e.to_string())?;
         assert_eq!(SampleRow::from_record(&rec, 2)?, row);
         Ok(())
     }
