@@ -68,7 +68,7 @@ pub struct RunArgs {
     /// Refuse records estimated larger than this (GB, 10^9 bytes).
     #[arg(long, value_name = "GB", default_value_t = DEFAULT_MAX_RECORD_GB, allow_hyphen_values = true, value_parser = crate::number)]
     max_record_gb: f64,
-    /// Set one number of the scenario by its dotted key path, e.g. --set 'x0[0]=-0.3' --set controller.eta=2 (repeatable; after the other overrides).
+    /// Set one number of the scenario by its dotted key path, e.g. `--set 'x0[0]=-0.3' --set controller.eta=2` (repeatable; after the other overrides).
     #[arg(long, value_name = "KEY=VALUE", allow_hyphen_values = true, value_parser = parse_set)]
     set: Vec<(String, f64)>,
 }

@@ -1,27 +1,4 @@
-//! Setting one number of a scenario by its dotted TOML path.
-//!
-//! Every key of a scenario file has a dotted path — the one
-//! [`crate::ConfigError`] names: `controller.eta`, `x0[0]`,
-//! `truth.disturbance[1].amplitude`, `integrator.dt`. A [`SpecEditor`]
-//! sets numbers at such paths and gives back the checked
-//! [`ScenarioSpec`], without knowing the keys in advance: it edits the
-//! scenario's TOML tree, then reads it back through the same serde
-//! definitions a scenario file goes through. So a key added to the spec
-//! later (a sample period, a noise level) can be set the day it exists.
-//!
-//! ```
-//! use dobc_scenarios::{SpecEditor, canonical};
-//! let base = canonical("pendulum-sat").unwrap();
-//! let editor = SpecEditor::new(&base).unwrap();
-//! assert_eq!(editor.number_at("x0[0]").unwrap(), 0.2);
-//! let spec = editor.with_values(&[("x0[0]", -0.5), ("controller.eta", 2.0)]).unwrap();
-//! assert_eq!(spec.x0, vec![-0.5, 0.1]);
-//! // An unknown key, a key that is not a number, or a value out of bounds
-//! // is an error naming the key.
-//! assert!(editor.with_values(&[("controller.etaa", 1.0)]).is_err());
-//! assert!(editor.with_values(&[("controller.kind", 1.0)]).is_err());
-//! assert!(editor.with_values(&[("controller.eta", -1.0)]).is_err());
-//! ```
+//! Setting one number of a scenario by its dotted TOML path ([`SpecEditor`]).
 
 use crate::{ScenarioError, ScenarioSpec, validate};
 use toml::Value;
@@ -75,8 +52,30 @@ fn parse_path(key: &str) -> Result<Vec<Segment>, ScenarioError> {
     Ok(out)
 }
 
-/// Sets numbers of a scenario at dotted TOML paths (see the
-/// [module documentation](self)).
+/// Sets numbers of a scenario at dotted TOML paths.
+///
+/// Every key of a scenario file has a dotted path — the one
+/// [`crate::ConfigError`] names: `controller.eta`, `x0[0]`,
+/// `truth.disturbance[1].amplitude`, `integrator.dt`. A [`SpecEditor`]
+/// sets numbers at such paths and gives back the checked
+/// [`ScenarioSpec`], without knowing the keys in advance: it edits the
+/// scenario's TOML tree, then reads it back through the same serde
+/// definitions a scenario file goes through. So a key added to the spec
+/// later (a sample period, a noise level) can be set the day it exists.
+///
+/// ```
+/// use dobc_scenarios::{SpecEditor, canonical};
+/// let base = canonical("pendulum-sat").unwrap();
+/// let editor = SpecEditor::new(&base).unwrap();
+/// assert_eq!(editor.number_at("x0[0]").unwrap(), 0.2);
+/// let spec = editor.with_values(&[("x0[0]", -0.5), ("controller.eta", 2.0)]).unwrap();
+/// assert_eq!(spec.x0, vec![-0.5, 0.1]);
+/// // An unknown key, a key that is not a number, or a value out of bounds
+/// // is an error naming the key.
+/// assert!(editor.with_values(&[("controller.etaa", 1.0)]).is_err());
+/// assert!(editor.with_values(&[("controller.kind", 1.0)]).is_err());
+/// assert!(editor.with_values(&[("controller.eta", -1.0)]).is_err());
+/// ```
 #[derive(Debug, Clone)]
 pub struct SpecEditor {
     base: Value,
