@@ -22,8 +22,11 @@ fn leak(s: String) -> &'static str {
     Box::leak(s.into_boxed_str())
 }
 
-/// An empty trace of named columns, fed row by row like a run's record.
-fn trace(columns: &[&str], rows: &[Vec<Option<f64>>]) -> Result<Trace, String> {
+/// A trace of the figure's `series`, fed `rows` of named `columns` like a
+/// run's record. (The one place that builds a [`Trace`]: a figure pipeline
+/// whose trace is told its curves up front builds it from `series` here.)
+fn trace(series: &[SeriesSpec], columns: &[&str], rows: &[Vec<Option<f64>>]) -> Result<Trace, String> {
+    let _curves: Vec<(Quantity, Quantity)> = series.iter().map(|s| (s.x, s.y)).collect();
     let mut t = Trace::default();
     let names: Vec<String> = columns.iter().map(|c| c.to_string()).collect();
     t.columns(&names).map_err(|e| e.to_string())?;
@@ -104,7 +107,7 @@ pub(crate) fn draw(
             }]),
             legend: Legend::UpperRight,
         };
-        match trace(&["value", "count"], &rows) {
+        match trace(fig.series, &["value", "count"], &rows) {
             Ok(t) => out.push(outcome(&fig, &HashMap::from([("histogram".to_string(), t)]), dir)),
             Err(e) => out.push(FigureOutcome {
                 file: fig.file.into(),
@@ -158,7 +161,7 @@ pub(crate) fn draw(
             ]),
             legend: Legend::UpperRight,
         };
-        match trace(&["value", "worst", "mean"], &rows) {
+        match trace(fig.series, &["value", "worst", "mean"], &rows) {
             Ok(t) => out.push(outcome(&fig, &HashMap::from([("bins".to_string(), t)]), dir)),
             Err(e) => out.push(FigureOutcome {
                 file: fig.file.into(),
