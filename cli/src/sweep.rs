@@ -124,7 +124,7 @@ struct SweepRunArgs {
     /// Output folder (created if missing).
     #[arg(long, value_name = "DIR", default_value = "out")]
     out: PathBuf,
-    /// The metric the worst completed sample is ranked by and the histogram shows.
+    /// The metric the worst completed sample is ranked by and the histogram shows: settling_time, iae, ise, max_abs_u, total_variation_u, rms_d_tilde_late, max_abs_e_steady or final_abs_e.
     #[arg(long, value_name = "METRIC", default_value = DEFAULT_RANK_BY)]
     rank_by: String,
     /// Refuse sweeps of more integration steps than this, all samples together.
@@ -361,4 +361,17 @@ fn verdict(r: &SweepReport, min_rate: f64) -> Result<(), Failure> {
         )));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    /// `--rank-by`'s help lists exactly the metric columns.
+    #[test]
+    fn rank_by_help_names_every_metric() {
+        let names: Vec<&str> = dobc_reproduce::sweep::METRICS.iter().map(|m| m.name).collect();
+        assert_eq!(
+            names.join(", "),
+            "settling_time, iae, ise, max_abs_u, total_variation_u, rms_d_tilde_late, max_abs_e_steady, final_abs_e"
+        );
+    }
 }
