@@ -150,6 +150,9 @@ struct MergeArgs {
     min_success_rate: f64,
 }
 
+/// The most worker threads `--threads` takes.
+const MAX_THREADS: u64 = 1024;
+
 fn parse_vary(s: &str) -> Result<VaryRange, String> {
     s.parse()
 }
@@ -267,7 +270,11 @@ fn sweep_main(args: &SweepRunArgs, out: &mut Out) -> Result<(), Failure> {
     let shard = args.shard.unwrap_or_else(Shard::whole);
     shard.check_against(samples).map_err(Failure::Usage)?;
     let threads = match args.threads {
-        Some(k) => usize::try_from(k).map_err(|_| Failure::Usage(format!("--threads {k}: too many")))?,
+        Some(k) if k > MAX_THREADS => {
+            return Err(Failure::Usage(format!("--threads {k}: at most {MAX_THREADS}")));
+        }
+        // At most MAX_THREADS: fits a usize.
+        Some(k) => k as usize,
         None => std::thread::available_parallelism().map_or(1, usize::from),
     };
     let slice = shard.slice(samples);
