@@ -20,7 +20,8 @@ alone, so the same seed gives the same sweep.csv byte for byte on any
 number of threads and any split into shards. A key is any number of the
 scenario by its dotted path in the scenario file (see --dump-config of
 `dobc run`): x0[0], truth.disturbance[0].amplitude, plant.pole_mass,
-controller.eta, integrator.dt, ...
+controller.eta, integrator.dt, ...; a key that is a whole number (a seed,
+a count) takes the whole numbers in [LO, HI], ends included.
 
 Without --vary, the default ranges: x0[0] and x0[1] in [-1, 1] (rad and
 rad/s, pendulum and gyro alike), and every disturbance term's amplitude

@@ -3,7 +3,8 @@
 //! A sweep draws, for each sample index i = 0…N−1, one value per varied
 //! key ([`VaryRange`]: any number of the scenario by its dotted TOML path,
 //! `x0[0]`, `truth.disturbance[0].amplitude`, `plant.pole_mass`,
-//! `integrator.dt`, …, uniformly in [LO, HI)), runs the scenario with
+//! `integrator.dt`, …, uniformly in [LO, HI); a whole-number key such as a
+//! seed or a count takes the whole numbers in [LO, HI]), runs the scenario with
 //! those values ([`dobc_scenarios::SpecEditor`]), scores the run with the
 //! same streaming [`crate::metrics::MetricsSink`] `reproduce` uses, and
 //! writes one row per sample to `sweep.csv` ([`SampleRow`]).
@@ -48,6 +49,6 @@ pub use report::{
     SweepReport, markdown, rerun_command, sweep_command,
 };
 pub use sample::{SampleOutcome, SampleRow, error_class};
-pub use sampling::draw;
+pub use sampling::{draw, unit_draws};
 pub use shard::Shard;
 pub use write::{SweepError, write_sweep};

@@ -258,3 +258,24 @@ fn a_plan_refuses_keys_that_are_not_numbers_of_the_scenario_and_ranges_out_of_bo
     d.rank_by = "nope".into();
     assert!(SweepPlan::new(d).err().unwrap_or_default().contains("--rank-by nope"));
 }
+
+#[test]
+fn a_whole_number_key_takes_whole_values() {
+    let mut spec = dobc_scenarios::canonical("pendulum-adaptive").unwrap();
+    spec.t_end = 0.2;
+    let mut d = definition(3, 1, 0.2);
+    d.spec = spec;
+    d.vary = vec![dobc_reproduce::sweep::VaryRange::new("controller.approximator.nodes.count", 9.5, 10.4).unwrap()];
+    d.default_ranges = false;
+    let plan = SweepPlan::new(d.clone()).unwrap();
+    for i in 0..3 {
+        assert_eq!(plan.values(i), vec![10.0]);
+    }
+    let dir = temp_dir("whole");
+    let r = run(&plan, Shard::whole(), 1, &dir);
+    assert_eq!(r.completed, 3);
+    d.vary[0].lo = 10.2;
+    d.vary[0].hi = 10.8;
+    let e = SweepPlan::new(d).err().unwrap_or_default();
+    assert!(e.contains("no whole number lies in the range"), "{e}");
+}

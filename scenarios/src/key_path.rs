@@ -89,6 +89,25 @@ impl SpecEditor {
         Ok(Self { base })
     }
 
+    /// Whether the value at `key` in the starting scenario is a whole number
+    /// (a count, a seed: set only to whole values). `false` for an absent key.
+    pub fn is_whole_number(&self, key: &str) -> bool {
+        let Ok(path) = parse_path(key) else { return false };
+        let mut v = &self.base;
+        for seg in &path {
+            let next = match (seg, v) {
+                (Segment::Key(k), Value::Table(t)) => t.get(k),
+                (Segment::Index(i), Value::Array(a)) => a.get(*i),
+                _ => None,
+            };
+            match next {
+                Some(n) => v = n,
+                None => return false,
+            }
+        }
+        matches!(v, Value::Integer(_))
+    }
+
     /// The number at `key` in the starting scenario (an error if the key is
     /// absent or not a number).
     pub fn number_at(&self, key: &str) -> Result<f64, ScenarioError> {
@@ -303,6 +322,8 @@ mod tests {
         let m = message(ad.with_values(&[("controller.approximator.nodes.count", 2.5)]));
         assert!(m.contains("whole number"), "{m}");
         assert!(ad.number_at("controller.approximator.nodes.count").is_ok());
+        assert!(ad.is_whole_number("controller.approximator.nodes.count"));
+        assert!(!ad.is_whole_number("controller.eta") && !ad.is_whole_number("nothing"));
     }
 
     #[test]

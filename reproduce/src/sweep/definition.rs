@@ -80,6 +80,21 @@ impl VaryRange {
         Ok(())
     }
 
+    /// The value at unit draw `u` ∈ [0, 1): lo + (hi − lo)·u; for a key
+    /// that is a whole number (`whole`), the whole numbers ⌈lo⌉ … ⌊hi⌋ with
+    /// equal chances, both ends included.
+    pub fn value_at(&self, u: f64, whole: bool) -> f64 {
+        if whole {
+            let (a, b) = (self.lo.ceil(), self.hi.floor());
+            return (a + ((b - a + 1.0) * u).floor()).min(b);
+        }
+        if self.lo == self.hi {
+            self.lo
+        } else {
+            self.lo + (self.hi - self.lo) * u
+        }
+    }
+
     /// `KEY=LO..HI`, as `--vary` takes it.
     pub fn flag_value(&self) -> String {
         format!("{}={:e}..{:e}", self.key, self.lo, self.hi)
@@ -245,6 +260,8 @@ pub struct SweepPlan {
     definition: SweepDefinition,
     editor: SpecEditor,
     rank: usize,
+    /// Per varied key: whether it is a whole number in the scenario.
+    whole: Vec<bool>,
 }
 
 impl SweepPlan {
@@ -274,8 +291,21 @@ impl SweepPlan {
             }
         }
         let editor = SpecEditor::new(&definition.spec).map_err(|e| e.to_string())?;
-        for r in &definition.vary {
-            for end in [r.lo, r.hi] {
+        let whole: Vec<bool> = definition.vary.iter().map(|r| editor.is_whole_number(&r.key)).collect();
+        for (r, &whole) in definition.vary.iter().zip(&whole) {
+            let ends = if whole {
+                if r.lo.ceil() > r.hi.floor() {
+                    return Err(format!(
+                        "--vary {}: `{}` is a whole number, and no whole number lies in the range",
+                        r.flag_value(),
+                        r.key
+                    ));
+                }
+                [r.lo.ceil(), r.hi.floor()]
+            } else {
+                [r.lo, r.hi]
+            };
+            for end in ends {
                 editor
                     .with_values(&[(r.key.as_str(), end)])
                     .map_err(|e| format!("--vary {}: at {end}: {e}", r.flag_value()))?;
@@ -285,6 +315,7 @@ impl SweepPlan {
             definition,
             editor,
             rank,
+            whole,
         })
     }
 
@@ -300,7 +331,12 @@ impl SweepPlan {
 
     /// The values of sample `index`, one per varied key.
     pub fn values(&self, index: u64) -> Vec<f64> {
-        super::draw(self.definition.seed, index, &self.definition.vary)
+        let vary = &self.definition.vary;
+        super::sampling::unit_draws(self.definition.seed, index, vary.len())
+            .into_iter()
+            .zip(vary.iter().zip(&self.whole))
+            .map(|(u, (r, &whole))| r.value_at(u, whole))
+            .collect()
     }
 
     /// The scenario with the varied keys set to `values` (in
@@ -330,9 +366,14 @@ impl SweepPlan {
     /// that corner is the largest over the whole box.
     pub fn corner_by(&self, measure: impl Fn(&ScenarioSpec) -> f64) -> Result<ScenarioSpec, ScenarioError> {
         let mut ends = Vec::with_capacity(self.definition.vary.len());
-        for r in &self.definition.vary {
+        for (r, &whole) in self.definition.vary.iter().zip(&self.whole) {
+            let (lo, hi) = if whole {
+                (r.lo.ceil(), r.hi.floor())
+            } else {
+                (r.lo, r.hi)
+            };
             let at = |v: f64| self.editor.with_values(&[(r.key.as_str(), v)]).map(|s| measure(&s));
-            ends.push(if at(r.hi)? >= at(r.lo)? { r.hi } else { r.lo });
+            ends.push(if at(hi)? >= at(lo)? { hi } else { lo });
         }
         self.spec_with(&ends)
     }
