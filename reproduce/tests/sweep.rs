@@ -173,6 +173,16 @@ fn the_summary_counts_the_rows_and_names_the_worst_case_and_how_to_rerun_it() {
     for k in &r.by_range {
         assert_eq!(k.bins.iter().map(|b| b.samples).sum::<u64>(), 24);
     }
+    // A later sweep into the same folder over other keys leaves no figure
+    // of the earlier one.
+    assert!(dir.join("sweep-by-x0-1.png").exists());
+    let mut d = definition(4, 3, 0.5);
+    d.vary.truncate(1);
+    d.default_ranges = false;
+    run(&SweepPlan::new(d).unwrap(), Shard::whole(), 1, &dir);
+    assert!(dir.join("sweep-by-x0-0.png").exists());
+    assert!(!dir.join("sweep-by-x0-1.png").exists());
+    assert!(!dir.join("sweep-by-truth-disturbance-0-amplitude.svg").exists());
 }
 
 #[test]

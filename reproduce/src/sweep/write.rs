@@ -124,9 +124,24 @@ pub(crate) fn finish(
         synced.map_err(|e| SweepError::io(&name, e))?;
     }
     let target = staging.target().to_path_buf();
+    // An earlier sweep's summaries, worst sample and figures go (a figure of
+    // a key no longer varied would otherwise stay beside the new sweep).
+    let mut invalidate: Vec<String> = ["sweep.json", "sweep.md", WORST_FILE].map(String::from).to_vec();
+    for e in std::fs::read_dir(&target)
+        .map_err(|e| SweepError::io(&target, e))?
+        .flatten()
+    {
+        let name = e.file_name().to_string_lossy().into_owned();
+        let drawn = [".svg", ".png", ".pdf"].iter().any(|x| name.ends_with(x));
+        let figure = drawn && (name.starts_with("sweep-by-") || name.starts_with("sweep-histogram."));
+        if figure && e.file_type().is_ok_and(|t| t.is_file()) {
+            invalidate.push(name);
+        }
+    }
+    let invalidate: Vec<&str> = invalidate.iter().map(String::as_str).collect();
     let summary = ["sweep.json", "sweep.md"];
     staging
-        .commit(&["sweep.json", "sweep.md", WORST_FILE], &summary)
+        .commit(&invalidate, &summary)
         .map_err(|e| SweepError::io(&target, e))?;
     Ok(report)
 }
