@@ -27,6 +27,7 @@ pub enum Failure {
     /// A bad flag, value, name or scenario file, or a work limit (exit 2).
     Usage(String),
     /// No claim to check (exit 3).
+    #[cfg_attr(not(feature = "verify"), allow(dead_code))] // only `dobc verify` has claims
     NoClaim(String),
     /// An output could not be written (exit 4).
     Io(String),

@@ -8,7 +8,11 @@
 //!   `DIR/NAME.csv` (and `DIR/NAME.status.json`); `dobc run NAME
 //!   --dump-config` prints it as TOML.
 //! * `dobc verify NAME` (or `--config FILE.toml`) checks a scenario's
-//!   Lyapunov claim along its run.
+//!   Lyapunov claim along its run (built with the `verify` feature; without
+//!   it the subcommand says how to get it).
+//! * `dobc compare NAME --observers ndo,eso,…` runs one scenario with several
+//!   observers (or controllers) and writes their records, `compare.md` /
+//!   `compare.json` and overlay figures.
 //! * `dobc sweep NAME --samples N --seed S [--vary KEY=LO..HI …]` runs a
 //!   Monte Carlo sweep into `DIR/sweep.csv`, `sweep.md`, `sweep.json`;
 //!   `--shard K/M` and `dobc sweep merge` split it over machines.
@@ -18,6 +22,7 @@
 //! place ([`dobc_scenarios::atomic_output`]); the exit codes are in
 //! [`exit::EXIT_CODES`].
 
+mod compare;
 mod exit;
 mod interrupt;
 mod limits;
@@ -26,6 +31,10 @@ mod record;
 mod reproduce;
 mod run;
 mod sweep;
+#[cfg(feature = "verify")]
+mod verify;
+#[cfg(not(feature = "verify"))]
+#[path = "verify_absent.rs"]
 mod verify;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
@@ -46,6 +55,7 @@ Examples:
   dobc run pendulum-sat --dump-config > mine.toml
   dobc run --config mine.toml --out out       a scenario from a file
   dobc verify pendulum-constant-disturbance   check Theorem 1 along the run
+  dobc compare pendulum-tracking --observers ndo,eso,harmonic --out cmp
   dobc reproduce --out out                    every scenario, figure and summary
   dobc sweep pendulum-sat --samples 400 --seed 7   Monte Carlo over x(0) and d
 
@@ -69,6 +79,8 @@ enum Command {
     Run(run::RunArgs),
     /// Check a scenario's Lyapunov claim along its run and pointwise around it.
     Verify(verify::VerifyArgs),
+    /// Run one scenario with several observers and compare them (records, compare.md, compare.json, figures).
+    Compare(compare::CompareArgs),
     /// Monte Carlo: run a scenario at sampled initial states, disturbances and parameters (DIR/sweep.csv, .md, .json).
     Sweep(sweep::SweepArgs),
 }
@@ -102,6 +114,10 @@ fn main() -> ExitCode {
         Command::Verify(args) => {
             interrupt::install();
             verify::main(&args, &mut out)
+        }
+        Command::Compare(args) => {
+            interrupt::install();
+            compare::main(&args, &mut out)
         }
         Command::Sweep(args) => {
             interrupt::install();

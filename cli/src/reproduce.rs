@@ -66,12 +66,15 @@ pub fn main(args: &ReproduceArgs, out: &mut Out) -> Result<(), Failure> {
         };
         outln!(out, "{:<40} {outcome:<28} {verdict}", s.name);
     }
+    for claim in &report.not_reproduced {
+        outln!(out, "not reproduced: {claim}");
+    }
     let drawn = report
         .figures
         .iter()
         .filter(|f| matches!(f.status, dobc_reproduce::FigureStatus::Rendered { .. }))
         .count();
-    outln!(out, "figures: {drawn} drawn (SVG + PNG)");
+    outln!(out, "figures: {drawn} drawn (SVG, PNG, PDF)");
     for (file, reason) in report.skipped_figures() {
         outln!(out, "  {file}: skipped: {reason}");
     }

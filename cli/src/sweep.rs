@@ -25,7 +25,7 @@ a count) takes the whole numbers in [LO, HI], ends included.
 
 Without --vary, the default ranges: x0[0] and x0[1] in [-1, 1] (rad and
 rad/s, pendulum and gyro alike), and every disturbance term's amplitude
-(a constant's value) from 0 to twice the scenario's.
+(a constant's value, a ramp's slope) from 0 to twice the scenario's.
 
 Writes into DIR:
   sweep.csv         one row per sample: sample, the values drawn, outcome

@@ -1,25 +1,34 @@
 //! # dobc-reproduce
 //!
 //! Reproduces M. Chen and W.-H. Chen (2010): runs every canonical scenario
-//! (SPEC §7, [`dobc_scenarios::CANONICAL_NAMES`]) at full resolution and
-//! writes, into one folder,
+//! ([method §7](dobc_core::method#7-canonical-scenarios),
+//! [`dobc_scenarios::CANONICAL_NAMES`]) at full resolution and writes, into
+//! one folder,
 //!
-//! * `NAME.csv` per scenario — the SPEC §8 record, as `dobc run` writes it;
-//! * the figures of [`figures::FIGURES`] as SVG and PNG — the paper's
+//! * `NAME.csv` per scenario — the run record of
+//!   [method §8](dobc_core::method#8-the-run-record-csv-contract), as
+//!   `dobc run` writes it;
+//! * the figures of [`figures::FIGURES`] as SVG, PNG and PDF, all three from
+//!   one vector figure ([`render`]) in one style ([`style`]) — the paper's
 //!   Figures 1–14 re-drawn from our runs, then the beyond-the-paper ones;
 //! * `summary.md` and `summary.json` — per scenario the [`metrics::Metrics`]
 //!   (settling time, IAE, ISE, max |u|, total variation of u, RMS d̃, final
-//!   |e|, defined in [`metrics`]) beside the ranges read off the paper's
-//!   figures ([`checks`]), with pass/fail.
+//!   |e|, defined in [`metrics`]) and the [`checks`]: ranges read off the
+//!   paper's figures or derived from the design, the paper's claims (one is
+//!   not reproduced, and the headline says so), and info rows that are
+//!   shown, not counted.
 //!
 //! The metrics are accumulated while the rows stream past ([`MetricsSink`]),
-//! next to the CSV writer ([`Tee`]). Scenarios run in parallel (rayon), and
-//! so do the figures; every output file is deterministic (timings are only
-//! printed, never written).
+//! next to the CSV writer ([`Tee`]), and so is what the figures draw
+//! ([`Trace`], a min–max envelope per time slice): memory does not grow with
+//! the horizon. Scenarios run in parallel (rayon), and so do the figures;
+//! every output file is deterministic (timings are only printed, never
+//! written).
 //!
 //! A scenario that ends in an error is a result, not a failure of
-//! `reproduce`: the no-observer stress case is *expected* to fail (the pole
-//! falls), and its check passes when it does.
+//! `reproduce`: the no-observer stress case is *expected* to fail — the pole
+//! falls, control authority is lost at |x1| ≈ π/2 — and its check passes
+//! only when that is how it ended.
 //!
 //! ```no_run
 //! let report = dobc_reproduce::reproduce(&dobc_reproduce::Options::new("out"))?;
@@ -28,19 +37,28 @@
 //! ```
 
 pub mod checks;
+pub mod compare;
 pub mod figures;
 mod font;
+pub mod markup;
 pub mod metrics;
+mod plot;
+pub mod render;
+pub mod style;
 mod summary;
 pub mod sweep;
 mod tee;
+mod ticks;
+pub mod trace;
 
 pub use checks::{Check, ExpectedOutcome};
-pub use figures::{FIGURES, FigureSpec, Quantity, SeriesSpec, Trace};
-pub use metrics::{Metrics, MetricsSink};
+pub use figures::{FIGURES, FigureSpec, SeriesSpec};
+pub use metrics::{EstimateTarget, Metrics, MetricsSink};
 pub use summary::{markdown, write_summary};
 pub use tee::Tee;
+pub use trace::{EarlyEnd, Quantity, Trace};
 
+use dobc_core::{EvalError, SimError};
 use dobc_scenarios::{CsvSink, RunStatus, ScenarioError, ScenarioSpec, StagingDir, all_canonical};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -117,6 +135,8 @@ pub enum Outcome {
         t: f64,
         /// The error.
         error: String,
+        /// x1 where control authority was lost, if that is what ended it.
+        lost_authority_at_x1: Option<f64>,
     },
 }
 
@@ -160,12 +180,14 @@ pub struct ComparisonReport {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "status", rename_all = "kebab-case")]
 pub enum FigureStatus {
-    /// Drawn: the two file names.
+    /// Drawn: the three file names.
     Rendered {
         /// The SVG file.
         svg: String,
         /// The PNG file.
         png: String,
+        /// The PDF file.
+        pdf: String,
     },
     /// Not drawn, for `reason` (a scenario it needs is not registered).
     Skipped {
@@ -203,8 +225,12 @@ pub struct Report {
     pub comparisons: Vec<ComparisonReport>,
     /// Per figure, in [`FIGURES`] order.
     pub figures: Vec<FigureReport>,
-    /// Every scenario and comparison passes (skipped comparisons aside).
+    /// Every run ended as expected and no range check failed (info rows
+    /// and the paper's claims aside: a claim that fails is reported in
+    /// [`Report::not_reproduced`], not as a failure).
     pub all_checks_pass: bool,
+    /// The paper's claims our runs contradict, one line each.
+    pub not_reproduced: Vec<String>,
     /// No figure failed to draw (skipped ones aside).
     pub all_figures_drawn: bool,
 }
@@ -220,6 +246,12 @@ impl Report {
             })
             .collect()
     }
+}
+
+/// The first clause of a run error ("lost control authority at t = …: …"
+/// → "lost control authority"), for the note by a figure's end marker.
+fn short_reason(error: &str) -> String {
+    error.split(" at t = ").next().unwrap_or(error).to_string()
 }
 
 /// Runs one scenario into its CSV, its metrics and its trace.
@@ -238,13 +270,16 @@ fn run_one(spec: &ScenarioSpec, out: &Path) -> Result<(ScenarioReport, Trace), R
         a: CsvSink::new(BufWriter::new(file)),
         b: Tee {
             a: MetricsSink::new(),
-            b: Trace::default(),
+            b: figures::trace_for(spec),
         },
     };
     let result = dobc_scenarios::run::<f64, _>(spec, 1, &mut sink);
     let Tee {
         a: csv_sink,
-        b: Tee { a: metrics, b: trace },
+        b: Tee {
+            a: metrics,
+            b: mut trace,
+        },
     } = sink;
     csv_sink
         .finish()
@@ -263,9 +298,16 @@ fn run_one(spec: &ScenarioSpec, out: &Path) -> Result<(ScenarioReport, Trace), R
                 .write(&path)
                 .map_err(io_err(&path))?;
             metrics.settling_time = None;
+            let error = f.error.to_string();
+            trace.end_early(f.summary.t_final, short_reason(&error));
+            let lost_authority_at_x1 = match &f.error {
+                SimError::Eval(EvalError::LostControlAuthority { x, .. }) => x.first().copied(),
+                _ => None,
+            };
             Outcome::Failed {
                 t: f.summary.t_final,
-                error: f.error.to_string(),
+                error,
+                lost_authority_at_x1,
             }
         }
         Err(source) => {
@@ -277,12 +319,19 @@ fn run_one(spec: &ScenarioSpec, out: &Path) -> Result<(ScenarioReport, Trace), R
         }
     };
     let expected_outcome = checks::expected_outcome(&spec.name);
-    let outcome_as_expected = matches!(
-        (expected_outcome, &outcome),
-        (ExpectedOutcome::Completes, Outcome::Completed) | (ExpectedOutcome::Fails, Outcome::Failed { .. })
-    );
+    let outcome_as_expected = match (expected_outcome, &outcome) {
+        (ExpectedOutcome::Completes, Outcome::Completed) => true,
+        (
+            ExpectedOutcome::PoleFalls,
+            Outcome::Failed {
+                lost_authority_at_x1: Some(x1),
+                ..
+            },
+        ) => checks::pole_fell(*x1),
+        _ => false,
+    };
     let checks = checks::checks_for(&spec.name, &metrics);
-    let pass = outcome_as_expected && checks.iter().all(|c| c.pass);
+    let pass = outcome_as_expected && !checks.iter().any(Check::fails);
     let mut paper_figures: Vec<u8> = FIGURES
         .iter()
         .filter(|f| f.series.iter().any(|s| s.scenario == spec.name))
@@ -345,16 +394,9 @@ pub fn reproduce(options: &Options) -> Result<Report, ReproduceError> {
         .filter_map(|c| {
             let a = by_name.get(c.scenarios[0])?;
             let b = by_name.get(c.scenarios[1])?;
-            let value = (c.measure)(&a.metrics, &b.metrics);
             Some(ComparisonReport {
                 scenarios: c.scenarios.map(String::from),
-                check: Check {
-                    quantity: c.quantity.to_string(),
-                    expected: c.expected.to_string(),
-                    bound: c.bound.describe(),
-                    value,
-                    pass: c.bound.holds(value),
-                },
+                check: c.check(&a.metrics, &b.metrics),
             })
         })
         .collect();
@@ -370,6 +412,7 @@ pub fn reproduce(options: &Options) -> Result<Report, ReproduceError> {
                     Ok(_) => FigureStatus::Rendered {
                         svg: format!("{}.svg", f.file),
                         png: format!("{}.png", f.file),
+                        pdf: format!("{}.pdf", f.file),
                     },
                     Err(error) => FigureStatus::Failed { error },
                 },
@@ -382,7 +425,21 @@ pub fn reproduce(options: &Options) -> Result<Report, ReproduceError> {
             }
         })
         .collect();
-    let all_checks_pass = scenarios.iter().all(|s| s.pass) && comparisons.iter().all(|c| c.check.pass);
+    let all_checks_pass = scenarios.iter().all(|s| s.pass) && !comparisons.iter().any(|c| c.check.fails());
+    let not_reproduced = scenarios
+        .iter()
+        .flat_map(|s| s.checks.iter().map(move |c| (s.name.clone(), c)))
+        .chain(comparisons.iter().map(|c| (c.scenarios.join(" vs "), &c.check)))
+        .filter(|(_, c)| c.verdict == checks::Verdict::NotReproduced)
+        .map(|(who, c)| {
+            format!(
+                "{who}: {} — {} measured, the claim needs {}",
+                c.expected,
+                summary::num(c.value),
+                c.bound
+            )
+        })
+        .collect();
     let all_figures_drawn = !figures.iter().any(|f| matches!(f.status, FigureStatus::Failed { .. }));
     let report = Report {
         t_end_override: options.t_end,
@@ -390,6 +447,7 @@ pub fn reproduce(options: &Options) -> Result<Report, ReproduceError> {
         comparisons,
         figures,
         all_checks_pass,
+        not_reproduced,
         all_figures_drawn,
     };
     write_summary(&report, out)?;

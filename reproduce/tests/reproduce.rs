@@ -2,8 +2,9 @@
 //! their documentation says, and a short run writes every file.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
 
-use dobc_reproduce::{FIGURES, FigureStatus, MetricsSink, Options, Trace, figures, reproduce};
-use dobc_scenarios::{CANONICAL_NAMES, RowSink, ScenarioSpec, canonical};
+use dobc_reproduce::checks::Verdict;
+use dobc_reproduce::{FIGURES, FigureStatus, MetricsSink, Options, Outcome, figures, reproduce, style};
+use dobc_scenarios::{CANONICAL_NAMES, ControllerSpec, RowSink, ScenarioSpec, canonical};
 use std::collections::HashMap;
 use std::path::PathBuf;
 
@@ -22,7 +23,28 @@ fn assert_png(path: &std::path::Path) {
     assert_eq!(&bytes[12..16], b"IHDR");
     let w = u32::from_be_bytes(bytes[16..20].try_into().unwrap());
     let h = u32::from_be_bytes(bytes[20..24].try_into().unwrap());
-    assert_eq!((w, h), figures::SIZE);
+    let size = |px: f64| (px * style::PNG_SCALE).round() as u32;
+    assert_eq!((w, h), (size(style::WIDTH), size(style::HEIGHT)));
+}
+
+fn assert_pdf(path: &std::path::Path) {
+    let bytes = std::fs::read(path).unwrap();
+    assert!(bytes.starts_with(b"%PDF-"), "{}: not a PDF", path.display());
+    assert!(
+        bytes.trim_ascii_end().ends_with(b"%%EOF"),
+        "{}: truncated",
+        path.display()
+    );
+    // One page of the figure's size (px at 96 dpi, in pt), the text as the
+    // bundled face's outlines: no font for a viewer to substitute.
+    let text = String::from_utf8_lossy(&bytes);
+    let (w, h) = (style::WIDTH * 0.75, style::HEIGHT * 0.75);
+    assert!(
+        text.contains(&format!("/MediaBox [0 0 {w} {h}]")),
+        "{}: page size",
+        path.display()
+    );
+    assert!(!text.contains("/Font"), "{}: text left to a font", path.display());
 }
 
 fn assert_svg(path: &std::path::Path) {
@@ -32,9 +54,12 @@ fn assert_svg(path: &std::path::Path) {
         "{}",
         path.display()
     );
+    assert!(text.contains("<path"), "{}: no curve", path.display());
+    // The text is drawn in the bundled face's own outlines: no viewer
+    // substitutes another font.
     assert!(
-        text.contains("<polyline") || text.contains("<path"),
-        "{}: no curve",
+        !text.contains("<text"),
+        "{}: text left to the viewer's fonts",
         path.display()
     );
 }
@@ -45,16 +70,20 @@ fn one_figure_renders_to_valid_png_and_svg() {
         t_end: 2.0,
         ..canonical("pendulum-sat").unwrap()
     };
-    let mut trace = Trace::default();
+    let mut trace = figures::trace_for(&spec);
     dobc_scenarios::run::<f64, _>(&spec, 1, &mut trace).unwrap();
     let traces = HashMap::from([(spec.name.clone(), trace)]);
     let fig = FIGURES.iter().find(|f| f.paper_figure == Some(5)).unwrap();
     let dir = temp_dir("figure");
-    let [svg, png] = figures::render(fig, &traces, &dir).unwrap();
+    let [svg, png, pdf] = figures::render(fig, &traces, &dir).unwrap();
     assert_png(&png);
     assert_svg(&svg);
+    assert_pdf(&pdf);
     let text = std::fs::read_to_string(&svg).unwrap();
-    assert!(text.contains("u (N)") && text.contains("t (s)"), "axis labels missing");
+    assert!(
+        text.contains(&format!("<title>{}</title>", fig.caption)),
+        "caption missing"
+    );
 }
 
 #[test]
@@ -152,10 +181,11 @@ fn short_reproduce_writes_every_file_and_skips_only_unregistered_scenarios() {
     for (f, spec) in report.figures.iter().zip(FIGURES) {
         let registered = spec.scenarios().iter().all(|s| CANONICAL_NAMES.contains(s));
         match &f.status {
-            FigureStatus::Rendered { svg, png } => {
+            FigureStatus::Rendered { svg, png, pdf } => {
                 assert!(registered);
                 assert_png(&dir.join(png));
                 assert_svg(&dir.join(svg));
+                assert_pdf(&dir.join(pdf));
             }
             FigureStatus::Skipped { reason } => {
                 assert!(!registered, "{}", f.file);
@@ -173,7 +203,7 @@ fn short_reproduce_writes_every_file_and_skips_only_unregistered_scenarios() {
 }
 
 #[test]
-fn full_reproduce_passes_every_check_and_is_deterministic() {
+fn full_reproduce_passes_every_range_check_reports_the_fig1_claim_and_is_deterministic() {
     let (a, b) = (temp_dir("full-a"), temp_dir("full-b"));
     let report = reproduce(&Options::new(&a)).unwrap();
     let failing: Vec<String> = report
@@ -182,7 +212,7 @@ fn full_reproduce_passes_every_check_and_is_deterministic() {
         .flat_map(|s| {
             s.checks
                 .iter()
-                .filter(|c| !c.pass)
+                .filter(|c| c.fails())
                 .map(move |c| format!("{}: {} = {:?}", s.name, c.quantity, c.value))
         })
         .collect();
@@ -191,13 +221,37 @@ fn full_reproduce_passes_every_check_and_is_deterministic() {
         "failing: {failing:?}\n{}",
         dobc_reproduce::markdown(&report)
     );
-    // The expected failure is a result: it failed, and that passes.
+    // The expected failure is a result: the pole fell, and that passes.
     let fall = report
         .scenarios
         .iter()
         .find(|s| s.name == "pendulum-constant-disturbance-no-ndo")
         .unwrap();
-    assert!(matches!(fall.outcome, dobc_reproduce::Outcome::Failed { .. }) && fall.pass);
+    match &fall.outcome {
+        Outcome::Failed {
+            lost_authority_at_x1: Some(x1),
+            ..
+        } => assert!((x1.abs() - std::f64::consts::FRAC_PI_2).abs() < 1e-2, "{x1}"),
+        other => panic!("{other:?}"),
+    }
+    assert!(fall.pass);
+    // The paper's Fig. 1 claim (the observer improves the steady error) is
+    // contradicted by our runs, and the headline says so.
+    assert_eq!(report.not_reproduced.len(), 1, "{:?}", report.not_reproduced);
+    assert!(
+        report.not_reproduced[0].contains("Fig. 1"),
+        "{:?}",
+        report.not_reproduced
+    );
+    let md = dobc_reproduce::markdown(&report);
+    assert!(md.contains("not reproduced") && !md.contains("all checks pass"), "{md}");
+    // Info rows are shown as info, outside the pass count.
+    let adaptive = report.scenarios.iter().find(|s| s.name == "pendulum-adaptive").unwrap();
+    assert!(adaptive.checks.iter().any(|c| c.verdict == Verdict::Info));
+    assert!(
+        md.contains("| pendulum-adaptive |") && md.contains("4/4 pass, 1 info"),
+        "{md}"
+    );
     // Same inputs, same bytes (the scenarios run in parallel).
     reproduce(&Options::new(&b)).unwrap();
     for name in [
@@ -205,6 +259,8 @@ fn full_reproduce_passes_every_check_and_is_deterministic() {
         "summary.md",
         "pendulum-sign.csv",
         "fig01-pendulum-sign-states.svg",
+        "fig01-pendulum-sign-states.png",
+        "fig01-pendulum-sign-states.pdf",
     ] {
         assert_eq!(
             std::fs::read(a.join(name)).unwrap(),
@@ -212,4 +268,48 @@ fn full_reproduce_passes_every_check_and_is_deterministic() {
             "{name}"
         );
     }
+}
+
+/// The no-observer stress scenario, changed by `edit`, run for 5 s alone.
+fn stress_variant(tag: &str, edit: impl FnOnce(&mut ScenarioSpec)) -> dobc_reproduce::ScenarioReport {
+    let mut spec = canonical("pendulum-constant-disturbance-no-ndo").unwrap();
+    edit(&mut spec);
+    let report = reproduce(&Options {
+        t_end: Some(5.0),
+        scenarios: vec![spec],
+        ..Options::new(temp_dir(tag))
+    })
+    .unwrap();
+    assert!(
+        !report.all_checks_pass,
+        "{tag}: an unexpected outcome must fail reproduce"
+    );
+    report.scenarios.into_iter().next().unwrap()
+}
+
+#[test]
+fn the_expected_failure_fails_when_the_pole_does_not_fall() {
+    // η = 2 > d = 1.5: the switching gain alone rejects d, the run completes.
+    let completes = stress_variant("completes", |s| {
+        if let ControllerSpec::Smc { eta, .. } = &mut s.controller {
+            *eta = 2.0;
+        }
+    });
+    assert_eq!(completes.outcome, Outcome::Completed);
+    assert!(!completes.outcome_as_expected && !completes.pass);
+    // A threshold of 1.3 on |cᵀg1| = 1.364 cos x1 stops the run at
+    // x1 ≈ 0.31 rad: an error, but not the pole falling.
+    let early = stress_variant("early", |s| {
+        if let ControllerSpec::Smc { min_gain, .. } = &mut s.controller {
+            *min_gain = 1.3;
+        }
+    });
+    match &early.outcome {
+        Outcome::Failed {
+            lost_authority_at_x1: Some(x1),
+            ..
+        } => assert!(x1.abs() < 0.5, "{x1}"),
+        other => panic!("{other:?}"),
+    }
+    assert!(!early.outcome_as_expected && !early.pass);
 }

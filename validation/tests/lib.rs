@@ -8,6 +8,7 @@ mod counterexamples;
 mod design;
 mod downstream;
 mod fuzz;
+mod observer_error;
 mod pointwise;
 mod scalar_conversion;
 mod theorem2;

@@ -113,8 +113,8 @@ pub const GYRO_X0_HALF_WIDTH: [f64; 2] = [1.0, 1.0];
 /// * x(0): each state symmetric about 0 — pendulum x1(0) ∈ [−1, 1] rad,
 ///   x2(0) ∈ [−1, 1] rad/s; gyro the same ([`PENDULUM_X0_HALF_WIDTH`],
 ///   [`GYRO_X0_HALF_WIDTH`]);
-/// * every term of the disturbance d: its amplitude (a constant's value)
-///   from 0 to twice the scenario's (a term whose amplitude is 0 is left
+/// * every term of the disturbance d: its amplitude (a constant's value, a
+///   ramp's slope) from 0 to twice the scenario's (a term whose amplitude is 0 is left
 ///   alone).
 pub fn default_ranges(spec: &ScenarioSpec) -> Vec<VaryRange> {
     let half = match spec.plant {
@@ -131,6 +131,7 @@ pub fn default_ranges(spec: &ScenarioSpec) -> Vec<VaryRange> {
     for (i, term) in spec.truth.disturbance.iter().enumerate() {
         let (field, a) = match *term {
             DisturbanceTerm::Constant { value } => ("value", value),
+            DisturbanceTerm::Ramp { slope } => ("slope", slope),
             DisturbanceTerm::Sinusoid { amplitude, .. }
             | DisturbanceTerm::SineOfStateProduct { amplitude }
             | DisturbanceTerm::GyroForcing { amplitude, .. } => ("amplitude", amplitude),
@@ -152,7 +153,8 @@ pub fn default_ranges(spec: &ScenarioSpec) -> Vec<VaryRange> {
 pub struct MetricColumn {
     /// Column name (the [`Metrics`] field).
     pub name: &'static str,
-    /// Axis label with unit.
+    /// Axis label with unit (figure label markup: `_` subscript, `^`
+    /// superscript).
     pub label: &'static str,
     /// Its value for a run.
     pub get: fn(&Metrics) -> Option<f64>,
@@ -168,12 +170,12 @@ pub const METRICS: &[MetricColumn] = &[
     },
     MetricColumn {
         name: "iae",
-        label: "IAE = integral of |e| dt (rad s)",
+        label: "IAE = ∫|e| dt (rad·s)",
         get: |m| Some(m.iae),
     },
     MetricColumn {
         name: "ise",
-        label: "ISE = integral of e^2 dt (rad^2 s)",
+        label: "ISE = ∫e^2 dt (rad^2·s)",
         get: |m| Some(m.ise),
     },
     MetricColumn {
@@ -188,12 +190,12 @@ pub const METRICS: &[MetricColumn] = &[
     },
     MetricColumn {
         name: "rms_d_tilde_late",
-        label: "RMS of d - d_hat for t > 5 s (units of d)",
+        label: "RMS of d\u{303} = d \u{2212} d\u{302} for t > 5 s (units of d)",
         get: |m| m.rms_d_tilde_late,
     },
     MetricColumn {
         name: "max_abs_e_steady",
-        label: "max |e| for t >= 10 s (rad)",
+        label: "max |e| for t ≥ 10 s (rad)",
         get: |m| m.max_abs_e_steady,
     },
     MetricColumn {

@@ -10,7 +10,9 @@
 
 use super::report::{FigureOutcome, Histogram, SweepReport};
 use super::{METRICS, SweepDefinition};
-use crate::figures::{self, Dash, FigureSpec, Legend, Quantity, SeriesSpec, Trace};
+use crate::figures::{self, FigureSpec, Legend, SeriesSpec};
+use crate::style::Dash;
+use crate::trace::{Quantity, Trace};
 use dobc_scenarios::RowSink;
 use std::collections::HashMap;
 use std::path::Path;
@@ -26,14 +28,21 @@ fn leak(s: String) -> &'static str {
 /// run's record. (The one place that builds a [`Trace`]: a figure pipeline
 /// whose trace is told its curves up front builds it from `series` here.)
 fn trace(series: &[SeriesSpec], columns: &[&str], rows: &[Vec<Option<f64>>]) -> Result<Trace, String> {
-    let _curves: Vec<(Quantity, Quantity)> = series.iter().map(|s| (s.x, s.y)).collect();
-    let mut t = Trace::default();
+    let curves: Vec<(Quantity, Quantity)> = series.iter().map(|s| (s.x, s.y)).collect();
+    // The abscissa is not time: the horizon is not used.
+    let mut t = Trace::new(1.0, &curves);
     let names: Vec<String> = columns.iter().map(|c| c.to_string()).collect();
     t.columns(&names).map_err(|e| e.to_string())?;
     for r in rows {
         t.row(r).map_err(|e| e.to_string())?;
     }
     Ok(t)
+}
+
+/// `key` as figure text: the label markup reads `_` as a subscript, and a
+/// key's underscores are plain (`pole_mass`): they become spaces.
+fn plain_label(key: &str) -> String {
+    key.replace(['_', '^'], " ")
 }
 
 /// A file-stem form of `key`: letters, digits and `_`, the rest `-`.
@@ -139,7 +148,7 @@ pub(crate) fn draw(
                 "Sweep of {}: {} of the completed samples against {} (other keys varying)",
                 definition.spec.name, metric.name, k.key
             )),
-            x_label: leak(format!("{} (bin centre)", k.key)),
+            x_label: leak(format!("{} (bin centre)", plain_label(&k.key))),
             y_label: metric.label,
             series: Vec::leak(vec![
                 SeriesSpec {
