@@ -13,6 +13,9 @@
 //! * `dobc compare NAME --observers ndo,eso,…` runs one scenario with several
 //!   observers (or controllers) and writes their records, `compare.md` /
 //!   `compare.json` and overlay figures.
+//! * `dobc sweep NAME --samples N --seed S [--vary KEY=LO..HI …]` runs a
+//!   Monte Carlo sweep into `DIR/sweep.csv`, `sweep.md`, `sweep.json`;
+//!   `--shard K/M` and `dobc sweep merge` split it over machines.
 //! * `dobc list` names the canonical scenarios.
 //!
 //! Every output file is written under a temporary name and renamed into
@@ -28,6 +31,7 @@ mod record;
 mod reproduce;
 mod run;
 mod sampling;
+mod sweep;
 #[cfg(feature = "verify")]
 mod verify;
 #[cfg(not(feature = "verify"))]
@@ -54,6 +58,7 @@ Examples:
   dobc verify pendulum-constant-disturbance   check Theorem 1 along the run
   dobc compare pendulum-tracking --observers ndo,eso,harmonic --out cmp
   dobc reproduce --out out                    every scenario, figure and summary
+  dobc sweep pendulum-sat --samples 400 --seed 7   Monte Carlo over x(0) and d
 
 Run `dobc help COMMAND` for a command's options.";
 
@@ -77,6 +82,8 @@ enum Command {
     Verify(verify::VerifyArgs),
     /// Run one scenario with several observers and compare them (records, compare.md, compare.json, figures).
     Compare(compare::CompareArgs),
+    /// Monte Carlo: run a scenario at sampled initial states, disturbances and parameters (DIR/sweep.csv, .md, .json).
+    Sweep(sweep::SweepArgs),
 }
 
 fn main() -> ExitCode {
@@ -112,6 +119,10 @@ fn main() -> ExitCode {
         Command::Compare(args) => {
             interrupt::install();
             compare::main(&args, &mut out)
+        }
+        Command::Sweep(args) => {
+            interrupt::install();
+            sweep::main(&args, &mut out)
         }
     };
     // A failed write to standard output is an I/O error unless the command

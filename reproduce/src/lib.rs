@@ -46,6 +46,7 @@ mod plot;
 pub mod render;
 pub mod style;
 mod summary;
+pub mod sweep;
 mod tee;
 mod ticks;
 pub mod trace;
