@@ -35,7 +35,7 @@ impl<T: Scalar, const IN: usize, const K: usize> RbfLayout<T, IN, K> {
     /// Nodes on the diagonal: cᵢ = (aᵢ, …, aᵢ) with
     /// aᵢ = from + (to − from)·i/(K − 1), i = 0 … K−1, all of width `width`.
     ///
-    /// SPEC §7's canonical design is `diagonal(-1.0, 1.0, 1.0)` with K = 10:
+    /// [method §7](dobc_core::method#7-canonical-scenarios)'s canonical design is `diagonal(-1.0, 1.0, 1.0)` with K = 10:
     /// aᵢ = −1 + 2i/9.
     pub fn diagonal(from: T, to: T, width: T) -> Result<Self, ParameterError> {
         require_finite("from", to_f64(from))?;

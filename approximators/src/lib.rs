@@ -5,7 +5,7 @@
 //! use dobc_core::Approximator;
 //! use dobc_core::nalgebra::{SMatrix, Vector2};
 //!
-//! // SPEC §7: 10 nodes at (a_i, a_i), a_i = −1 + 2i/9, widths 1.
+//! // method §7: 10 nodes at (a_i, a_i), a_i = −1 + 2i/9, widths 1.
 //! let rbf = GaussianRbf::new(RbfLayout::<f64, 2, 10>::diagonal(-1.0, 1.0, 1.0)?);
 //! let phi = rbf.features(&Vector2::new(-1.0, -1.0));
 //! assert_eq!(phi[0], 1.0); // at the first centre

@@ -8,7 +8,7 @@ use dobc_core::{
 };
 
 /// The disturbance-observer-based adaptive sliding-mode controller of
-/// Theorem 2, eq. (25), in the form of SPEC §5:
+/// Theorem 2, eq. (25), in the form of [method §5](dobc_core::method#5-theorem-2-adaptive-controller-eqs-2229):
 ///
 /// ```text
 /// u = −(cᵀg1)⁻¹ [ cᵀf − cᵀẋ_d + cᵀg2 d̂ + η s(σ) + κ|cᵀg2|²σ/λ      (eq. 14's bracket)

@@ -22,7 +22,7 @@ pub trait BoundEstimator<T: Scalar, const N: usize> {
     /// The estimate ρ̂ (`()` without an estimator).
     type State: OdeState<T>;
 
-    /// The estimate at t = 0 (zero, SPEC §7).
+    /// The estimate at t = 0 (zero, [method §7](dobc_core::method#7-canonical-scenarios)).
     fn initial_state(&self) -> Self::State;
 
     /// ρ̂ᵀψ(x, t) and ρ̂̇ at one evaluation, for σ and cᵀg1 there.

@@ -8,7 +8,7 @@ use dobc_core::{ParameterError, Scalar, ToScalar, cast, lit, require_finite, req
 /// - `kappa` (κ ≥ 1/4): the weight of the observer-coupling term
 ///   κ |cᵀg2|² σ / λ. The printed eq. (14) is garbled; completing the square
 ///   in (18)→(19) needs κ ≥ 1/4, and κ = 1/4 makes (19) hold with equality
-///   (SPEC §4). Default 1/4.
+///   ([method §4](dobc_core::method#4-theorem-1-controller-eq-14)). Default 1/4.
 /// - `min_gain`: the smallest |cᵀg1(x)| the controller accepts before it
 ///   reports lost control authority instead of dividing by ~0. Default 1e-2.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -10,7 +10,7 @@ pub trait Regressor<T: Scalar, const N: usize, const P: usize> {
     fn psi(&self, t: T, x: &SVector<T, N>) -> SVector<T, P>;
 }
 
-/// ψ = [x1², …, xn²]: Example 1's choice (SPEC §7: ψ = [x1², x2²]), which
+/// ψ = [x1², …, xn²]: Example 1's choice ([method §7](dobc_core::method#7-canonical-scenarios): ψ = [x1², x2²]), which
 /// bounds Δu = −0.3 cos(t) x1² − 0.2 sin(t) x2² with ρ* = [0.3, 0.2].
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct SquaredStates;

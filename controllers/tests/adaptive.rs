@@ -22,7 +22,7 @@ use proptest::prelude::*;
 
 type Rbf = GaussianRbf<f64, 2, 10>;
 
-/// SPEC §7's network: 10 nodes at (aᵢ, aᵢ), aᵢ = −1 + 2i/9, widths 1.
+/// method §7's network: 10 nodes at (aᵢ, aᵢ), aᵢ = −1 + 2i/9, widths 1.
 fn rbf() -> Rbf {
     GaussianRbf::new(RbfLayout::diagonal(-1.0, 1.0, 1.0).unwrap())
 }
@@ -105,7 +105,7 @@ proptest! {
         prop_assert_eq!(term.rate, r);
     }
 
-    /// Eq. (25) in SPEC §5's form, written out by hand, at sampled states and
+    /// Eq. (25) in method §5's form, written out by hand, at sampled states and
     /// estimates (pendulum, NDO estimate, sat switching, bound estimator).
     #[test]
     fn control_is_eq_25(

@@ -4,7 +4,7 @@ use crate::{OdeState, Scalar};
 
 /// A continuous-time update law for an adaptive estimate θ̂: θ̂̇ = F(signal, θ̂).
 ///
-/// The estimate is state integrated with the plant at every stage (SPEC §7),
+/// The estimate is state integrated with the plant at every stage ([method §7](crate::method#7-canonical-scenarios)),
 /// never stepped by the law itself; the law only says how fast it moves. The
 /// law is an immutable description, so an integrator may evaluate it at trial
 /// stages freely.
@@ -20,7 +20,7 @@ pub trait AdaptiveLaw<T: Scalar, I> {
     /// The estimate's type (Ŵ ∈ R^{K×n}, ε̂ ∈ R¹, ρ̂ ∈ R^p).
     type State: OdeState<T>;
 
-    /// The estimate at t = 0 (SPEC §7: adaptive states start at 0).
+    /// The estimate at t = 0 ([method §7](crate::method#7-canonical-scenarios): adaptive states start at 0).
     fn initial_state(&self) -> Self::State;
 
     /// The time derivative of the estimate for the signal `input` at the

@@ -1,4 +1,4 @@
-//! The Routh–Hurwitz test for the sliding-surface polynomial (SPEC §2).
+//! The Routh–Hurwitz test for the sliding-surface polynomial ([method §2](crate::method#2-sliding-surfaces)).
 
 use thiserror::Error;
 

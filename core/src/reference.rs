@@ -56,7 +56,7 @@ impl<T: Scalar, const N: usize> Reference<T, N> for ConstantReference<T, N> {
 /// ẋ_d,k = x_d,k+1, ẋ_d,n = A ωⁿ sin(ωt + φ + nπ/2).
 ///
 /// `x1d = 0.1 sin t` gives the pendulum-tracking reference
-/// x_d = [0.1 sin t, 0.1 cos t] of SPEC §7.
+/// x_d = [0.1 sin t, 0.1 cos t] of [method §7](crate::method#7-canonical-scenarios).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SinusoidalReference<T> {
     amplitude: T,

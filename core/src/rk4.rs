@@ -14,7 +14,7 @@ use crate::{EvalError, OdeState, Scalar, System, lit};
 /// ```
 ///
 /// The system (controller, observer, adaptive laws included) is evaluated at
-/// all four stages: the continuous-time closed loop of SPEC §7. A step works on
+/// all four stages: the continuous-time closed loop of [method §7](crate::method#7-canonical-scenarios). A step works on
 /// stack values only; nothing is allocated.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Rk4;

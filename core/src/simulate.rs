@@ -6,7 +6,7 @@ use crate::{Dop853, DormandPrince45, ParameterError, Rk4, Scalar, SimError, Syst
 /// Which integrator a run uses.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Integrator<T> {
-    /// Fixed-step RK4 with step `h` (SPEC §7: h = 1e-3).
+    /// Fixed-step RK4 with step `h` ([method §7](crate::method#7-canonical-scenarios): h = 1e-3).
     Rk4 {
         /// Step size.
         h: T,
@@ -177,7 +177,7 @@ impl<T: Copy, S: Clone, O: Clone, R: Recorder<T, S, O>> Rows<'_, T, S, O, R> {
 ///
 /// Each step's first stage is the evaluation at the step's own (t, y), so the
 /// signals recorded there are the controller's output at the recorded state
-/// (SPEC §8) at no extra cost. With RK4 the times are `t0 + n·h` (not an
+/// ([method §8](crate::method#8-the-run-record-csv-contract)) at no extra cost. With RK4 the times are `t0 + n·h` (not an
 /// accumulated sum), and the last step ends exactly at `t_end`. A run that
 /// fails writes its record up to the last state it could evaluate, then
 /// returns the error.

@@ -31,7 +31,7 @@ pub trait ObserverGain<T: Scalar, const N: usize> {
 }
 
 /// p(x) = lᵀx, l constant: Example 1 uses l = [0, 1] (p = x2, λ = 1),
-/// Example 2 l = [0, 10] (p = 10 x2, λ = 10; SPEC §7).
+/// Example 2 l = [0, 10] (p = 10 x2, λ = 10; [method §7](dobc_core::method#7-canonical-scenarios); why not the printed p = 2 x2: [§12](dobc_core::method#12-where-the-printed-paper-is-inconsistent-and-what-dobc-does-instead)).
 ///
 /// $$p(x) = l^\top x, \qquad l(x) = \frac{\partial p}{\partial x} = l^\top, \qquad \lambda = l^\top g_2$$
 ///

@@ -85,7 +85,7 @@ impl<T: Scalar, const N: usize> Disturbance<T, N> for Ramp<T> {
     }
 }
 
-/// d = A sin(x1 · x2): Example 1's disturbance with A = 0.2 (SPEC §7).
+/// d = A sin(x1 · x2): Example 1's disturbance with A = 0.2 ([method §7](dobc_core::method#7-canonical-scenarios)).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SineOfStateProduct<T> {
     amplitude: T,

@@ -29,7 +29,7 @@ impl<T: Scalar> GyroParameters<T> {
     }
 }
 
-/// The nominal gyro of eq. (41) (SPEC §6), with u entering x2 and g2 = [0, 1]:
+/// The nominal gyro of eq. (41) ([method §6](dobc_core::method#6-plants)), with u entering x2 and g2 = [0, 1]:
 ///
 /// ```text
 /// f  = [ x2,  −α² (1 − cos x1)² / sin³x1 − c1 x2 − c2 x2³ ]

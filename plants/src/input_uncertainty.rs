@@ -5,7 +5,7 @@ use dobc_core::nalgebra::SVector;
 use dobc_core::{InputUncertainty, ParameterError, Scalar, ToScalar, cast, lit, require_finite, to_f64};
 
 /// Δu = a cos(t) x1² + b sin(t) x2²: Example 1's input uncertainty with
-/// a = −0.3, b = −0.2 (SPEC §7). It satisfies Assumption 2 with
+/// a = −0.3, b = −0.2 ([method §7](dobc_core::method#7-canonical-scenarios)). It satisfies Assumption 2 with
 /// ψ = [x1², x2²] and ρ* = [|a|, |b|].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct QuadraticInputUncertainty<T> {

@@ -5,7 +5,7 @@
 //! ([`dobc_core::Truth`]): disturbances d(t, x), modelling errors Δf(x) and
 //! input uncertainties Δu(x, t).
 //!
-//! - [`InvertedPendulum`]: the cart–pole of eq. (39), SPEC §6.
+//! - [`InvertedPendulum`]: the cart–pole of eq. (39), [method §6](dobc_core::method#6-plants).
 //! - [`Gyro`]: the chaotic symmetric gyro of eq. (41), with the paper's
 //!   split into a nominal model, Δf = β sin x1 and d = f sin(ωt) sin x1.
 

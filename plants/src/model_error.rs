@@ -4,7 +4,7 @@ use dobc_core::nalgebra::SVector;
 use dobc_core::{ModelError, ParameterError, Scalar, ToScalar, cast, lit, require_finite, to_f64};
 
 /// Δf = [0, a sin(x1) x2 + b cos(x1) x2]: Example 1's modelling error with
-/// a = −0.2, b = −0.15 (SPEC §7, pendulum-adaptive).
+/// a = −0.2, b = −0.15 ([method §7](dobc_core::method#7-canonical-scenarios), pendulum-adaptive).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PendulumModelError<T> {
     a: T,

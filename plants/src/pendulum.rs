@@ -28,7 +28,7 @@ impl<T: Scalar> PendulumParameters<T> {
     }
 }
 
-/// The inverted pendulum on a cart with force input (eq. 39, SPEC §6),
+/// The inverted pendulum on a cart with force input (eq. 39, [method §6](dobc_core::method#6-plants)),
 /// x1 = θ (rad), x2 = θ̇ (rad/s), u = force (N):
 ///
 /// ```text

@@ -1,4 +1,4 @@
-//! The cost of composition: pendulum-tracking (SPEC §7, the timing scenario)
+//! The cost of composition: pendulum-tracking (method §7, the timing scenario)
 //! integrated by a hand-fused loop, by the typed composed loop, and through
 //! the data-driven canonical scenario; and NDO vs no observer.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a bench that cannot build should fail loudly

@@ -1,4 +1,4 @@
-//! The canonical scenarios of SPEC §7, defined once for the CLI, the tests,
+//! The canonical scenarios of [method §7](dobc_core::method#7-canonical-scenarios), defined once for the CLI, the tests,
 //! the examples and the benches.
 
 use crate::spec::*;
@@ -194,7 +194,7 @@ fn smc(eta: f64, switching: SwitchingSpec) -> ControllerSpec {
     }
 }
 
-/// Eq. (25) with c = [1, 1], η = 1, κ = 1/4, sat(σ/0.05), and SPEC §7's
+/// Eq. (25) with c = [1, 1], η = 1, κ = 1/4, sat(σ/0.05), and [method §7](dobc_core::method#7-canonical-scenarios)'s
 /// adaptive design: 10 Gaussian nodes at (aᵢ, aᵢ), aᵢ = −1 + 2i/9, widths 1,
 /// Γ = 10 I, k = 0.5; the paper's laws (no projection, leakage or dead zone).
 fn adaptive(bound_estimator: Option<BoundEstimatorSpec>) -> ControllerSpec {
@@ -228,7 +228,7 @@ fn adaptive(bound_estimator: Option<BoundEstimatorSpec>) -> ControllerSpec {
     }
 }
 
-/// The paper's pendulum (SPEC §6).
+/// The paper's pendulum ([method §6](dobc_core::method#6-plants)).
 pub(crate) fn pendulum_plant() -> PlantSpec {
     PlantSpec::Pendulum {
         gravity: 9.8,
@@ -238,7 +238,7 @@ pub(crate) fn pendulum_plant() -> PlantSpec {
     }
 }
 
-/// The paper's gyro, nominal part (SPEC §6).
+/// The paper's gyro, nominal part ([method §6](dobc_core::method#6-plants)).
 pub(crate) fn gyro_plant() -> PlantSpec {
     PlantSpec::Gyro {
         alpha_sq: 100.0,

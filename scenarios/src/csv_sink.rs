@@ -1,4 +1,4 @@
-//! The run record of SPEC §8, streamed to a CSV file.
+//! The run record of [method §8](dobc_core::method#8-the-run-record-csv-contract), streamed to a CSV file.
 
 use crate::RowSink;
 use std::io::Write;

@@ -1,11 +1,11 @@
 //! # dobc-scenarios
 //!
-//! The canonical scenarios of SPEC §7 (the paper's two examples and the
+//! The canonical scenarios of [method §7](dobc_core::method#7-canonical-scenarios) (the paper's two examples and the
 //! beyond-the-paper stress cases) as [`ScenarioSpec`] data, defined once and
 //! used by the CLI, the tests and the benches; and the runner that turns a
 //! spec into a typed, monomorphised [`dobc_core::ClosedLoop`]
 //! ([`with_closed_loop`]) and runs it ([`run`]) into a [`RowSink`] with the
-//! columns of SPEC §8 — for example a [`CsvSink`]. Scenario files: a spec
+//! columns of [method §8](dobc_core::method#8-the-run-record-csv-contract) — for example a [`CsvSink`]. Scenario files: a spec
 //! as TOML ([`to_toml`], [`from_toml`]), with errors naming key and line.
 
 mod adaptive;

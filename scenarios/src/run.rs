@@ -370,7 +370,7 @@ fn smc<T: Scalar>(
     ))
 }
 
-/// Receives the rows of a run in the column order of SPEC §8.
+/// Receives the rows of a run in the column order of [method §8](dobc_core::method#8-the-run-record-csv-contract).
 pub trait RowSink {
     /// Called once, before any row, with the column names.
     fn columns(&mut self, names: &[String]) -> std::io::Result<()>;

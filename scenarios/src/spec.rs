@@ -1,7 +1,7 @@
 //! A scenario as plain data: plant, truth, observer, controller, reference,
 //! initial state, integrator and horizon.
 //!
-//! Every built-in scenario (SPEC §7) is one of these values; the runner
+//! Every built-in scenario ([method §7](dobc_core::method#7-canonical-scenarios)) is one of these values; the runner
 //! ([`crate::run`]) turns it into a typed, monomorphised closed loop.
 
 use serde::{Deserialize, Serialize};

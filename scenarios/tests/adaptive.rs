@@ -1,5 +1,5 @@
-//! The adaptive scenarios of SPEC §7 (pendulum-adaptive, gyro-adaptive)
-//! behave as the paper and the derivations in SPEC §5 say.
+//! The adaptive scenarios of method §7 (pendulum-adaptive, gyro-adaptive)
+//! behave as the paper and the derivations in method §5 say.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
 
 mod common;
@@ -59,7 +59,7 @@ fn adaptive_records_have_the_estimate_columns() {
 }
 
 /// Figs. 11–14: x1 → 0.2 with |x1 − 0.2| < 0.02 for t > 5 s, and u within
-/// the paper's range, about −4 … 14 (SPEC §7).
+/// the paper's range, about −4 … 14 (method §7).
 #[test]
 fn gyro_adaptive_tracks_within_the_papers_input_range() {
     let rows = run_rows(&spec("gyro-adaptive"));

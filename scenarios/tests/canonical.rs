@@ -1,4 +1,4 @@
-//! The canonical scenarios behave as SPEC §7 says.
+//! The canonical scenarios behave as method §7 says.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
 
 mod common;

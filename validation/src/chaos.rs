@@ -1,5 +1,5 @@
 //! The largest Lyapunov exponent by Benettin's renormalisation, with the
-//! tangent vector carried in the dual parts of the state (SPEC §9's chaos
+//! tangent vector carried in the dual parts of the state ([method §9](dobc_core::method#9-checking-a-stability-claim-and-what-the-checks-found)'s chaos
 //! check for Example 2, eq. 41).
 //!
 //! A state y + ε δ on [`Dual64`] advanced by RK4 advances δ by exactly the
@@ -212,11 +212,11 @@ where
     })
 }
 
-/// The gyro's truth of Example 2 (eq. 41, SPEC §6): nominal gyro, Δf = β sin x1
+/// The gyro's truth of Example 2 (eq. 41, [method §6](dobc_core::method#6-plants)): nominal gyro, Δf = β sin x1
 /// (β = 1), d = 35.5 sin(2t) sin x1.
 pub type GyroTruth = Truth<Gyro<Dual64>, GyroForcing<Dual64>, GyroModelError<Dual64>>;
 
-/// gyro-open-loop (SPEC §7): the paper's gyro, u = 0, on [`Dual64`].
+/// gyro-open-loop ([method §7](dobc_core::method#7-canonical-scenarios)): the paper's gyro, u = 0, on [`Dual64`].
 pub fn gyro_open_loop() -> ClosedLoop<2, GyroTruth, NoObserver, ZeroInput, ConstantReference<Dual64, 2>> {
     let truth = Truth::new(Gyro::paper(), GyroForcing::paper()).with_model_error(GyroModelError::paper());
     ClosedLoop::new(truth, NoObserver, ZeroInput, ConstantReference::origin())

@@ -1,5 +1,5 @@
 //! Stability claims: a Lyapunov function V over the closed-loop state and a
-//! bound B on its derivative along the closed-loop flow (SPEC §9).
+//! bound B on its derivative along the closed-loop flow ([method §9](dobc_core::method#9-checking-a-stability-claim-and-what-the-checks-found)).
 //!
 //! A claim is checked, never trusted: [`crate::check_state`] evaluates
 //! V̇ = ∇V·F exactly with dual numbers and compares it with
@@ -20,7 +20,7 @@
 //! ε̂, ρ̂ from `state.controller` and σ, d, d̂ from the signals), and
 //! [`LyapunovFunction::bound`] returns [`Bound::Decrease`]`(−η σ s(σ))` for
 //! s = sign, or for s = sat only where |σ| ≥ φ and [`Bound::NotClaimed`]
-//! inside the boundary layer (SPEC §5). W*, ε*, ρ* are the claim's constants
+//! inside the boundary layer ([method §5](dobc_core::method#5-theorem-2-adaptive-controller-eqs-2229)). W*, ε*, ρ* are the claim's constants
 //! (known where the truth is built to meet Assumptions 1–2; for a given Δf, W*
 //! is a least-squares fit). The adaptive states are sampled by the user's
 //! strategy and passed to [`crate::check_state`]; nothing else changes.
@@ -51,7 +51,7 @@ impl std::ops::Sub for Jet {
     }
 }
 
-/// The closed loop's signals at one point (SPEC §8's u, d, d̂, σ and λ), with
+/// The closed loop's signals at one point ([method §8](dobc_core::method#8-the-run-record-csv-contract)'s u, d, d̂, σ and λ), with
 /// their rates along the flow: what a [`LyapunovFunction::bound`] may read.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointSignals<const N: usize> {
@@ -105,7 +105,7 @@ pub enum Bound {
     /// is positive (η ≤ 0) fails on V̇ > 0.
     Decrease(f64),
     /// V̇ ≤ B with B allowed to be positive: the input-to-state form for a
-    /// time-varying d, B = −η σ s(σ) + |d̃| |ḋ| (SPEC §5).
+    /// time-varying d, B = −η σ s(σ) + |d̃| |ḋ| ([method §5](dobc_core::method#5-theorem-2-adaptive-controller-eqs-2229)).
     InputToState(f64),
     /// The claim says nothing here (for Theorem 2 with sat: inside the
     /// boundary layer |σ| < φ only ultimate boundedness holds).
@@ -149,7 +149,7 @@ pub enum ClaimError {
 }
 
 /// A Lyapunov function V over the closed-loop state `S`, with the bound its
-/// theorem states for V̇ (a *claim*, SPEC §9).
+/// theorem states for V̇ (a *claim*, [method §9](dobc_core::method#9-checking-a-stability-claim-and-what-the-checks-found)).
 ///
 /// V is given as a sum of terms V = Σ Vₖ computed in the generic scalar `T`,
 /// so that the checker gets V̇ₖ exactly by evaluating on dual numbers; the

@@ -1,4 +1,4 @@
-//! Design checks with errors that say what failed and where (SPEC §2, §5, §9):
+//! Design checks with errors that say what failed and where (method [§2](dobc_core::method#2-sliding-surfaces), [§5](dobc_core::method#5-theorem-2-adaptive-controller-eqs-2229), [§9](dobc_core::method#9-checking-a-stability-claim-and-what-the-checks-found)):
 //! the surface polynomial Hurwitz (Routh table, cross-checked against the
 //! eigenvalues of its companion matrix computed with faer), Γ and Λ
 //! symmetric positive definite, and λ(x) > 0 and |cᵀg1(x)| ≥ a margin over a
@@ -109,7 +109,7 @@ pub enum DesignError {
         /// Sampled points.
         sampled: usize,
     },
-    /// |cᵀg1(x)| < margin somewhere in the region (SPEC §2).
+    /// |cᵀg1(x)| < margin somewhere in the region ([method §2](dobc_core::method#2-sliding-surfaces)).
     #[error(
         "control authority |c^T g1(x)| = {gain:e} < margin {margin:e} at x = {x:?} ({failing} of {sampled} sampled points fail; this is the one nearest the region's centre; the smallest is {worst:e} at {worst_x:?})"
     )]
@@ -321,7 +321,7 @@ pub struct RegionReport<const N: usize> {
 
 /// Samples the plant-state box of `region` on a grid of `per_axis` points per
 /// axis (ends included) and checks λ(x) > 0 (eq. 13, through the observer's
-/// own estimate) and |cᵀg1(x)| ≥ `margin` (SPEC §2). A failure names the
+/// own estimate) and |cᵀg1(x)| ≥ `margin` ([method §2](dobc_core::method#2-sliding-surfaces)). A failure names the
 /// failing point nearest the region's centre: for the pendulum, the first
 /// points where |x1| approaches π/2.
 pub fn check_region<P, O, const N: usize>(
@@ -430,7 +430,7 @@ where
 }
 
 /// A least-squares fit of an approximator's weights: Theorem 2's W* and ε*
-/// (Assumption 1, SPEC §9), for a given Δf.
+/// (Assumption 1, [method §5](dobc_core::method#5-theorem-2-adaptive-controller-eqs-2229); the fit, [§9](dobc_core::method#9-checking-a-stability-claim-and-what-the-checks-found)), for a given Δf.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WeightFit<const N: usize> {
     /// W* (basis size × N), row i the weights of basis function i:

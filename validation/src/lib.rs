@@ -1,6 +1,6 @@
 //! # dobc-validation
 //!
-//! Numerical checks of stability claims that can fail (SPEC §9). A *claim*
+//! Numerical checks of stability claims that can fail ([method §9](dobc_core::method#9-checking-a-stability-claim-and-what-the-checks-found)). A *claim*
 //! is a Lyapunov function V over the closed-loop state with the bound its
 //! theorem states for V̇ ([`LyapunovFunction`]); Theorem 1's
 //! V = ½σ² + ½d̃² with V̇ ≤ −η σ s(σ) (eqs. 18–19), and its input-to-state
@@ -36,7 +36,7 @@
 //!   input-to-state stable in d̃ for eq. (14) without its κ term.
 //! - **Theorem 2** ([`theorem2`]): V of eq. (29) over the adaptive loop state,
 //!   as the paper states it and in the corrected input-to-state form that
-//!   accounts for the observer seeing l(Δf + g1Δu) (SPEC §5's open point);
+//!   accounts for the observer seeing l(Δf + g1Δu) ([method §5](dobc_core::method#5-theorem-2-adaptive-controller-eqs-2229)'s open point);
 //!   sampled adaptive states, a counterexample search, a measurement along a
 //!   run and the least-squares W*, ε* of a given Δf.
 

@@ -1,5 +1,5 @@
 //! The pointwise check: V̇ = ∇V · F at one closed-loop state, exact to
-//! rounding, against the claimed bound (SPEC §9).
+//! rounding, against the claimed bound ([method §9](dobc_core::method#9-checking-a-stability-claim-and-what-the-checks-found)).
 //!
 //! The closed loop is instantiated on [`Dual64`]. At a real state s (all dual
 //! parts zero) the loop is evaluated once for F(t, s), then once more at

@@ -19,7 +19,7 @@
 //! nominal f and the commanded u), so that
 //!
 //! ```text
-//! d̃̇ = ḋ − λ d̃ − l(Δf + g1Δu)                                        (SPEC §5, open point)
+//! d̃̇ = ḋ − λ d̃ − l(Δf + g1Δu)                                        (method §5, open point)
 //! ```
 //!
 //! the terms of V̇ are, for s = sign (or |σ| ≥ φ with s = sat):
@@ -51,7 +51,7 @@
 //! - s = sign: the bound is claimed at every point.
 //! - s = sat(σ/φ): the bound is claimed only for |σ| ≥ φ; inside the layer
 //!   the ε̂ term contributes +ε̂‖c‖(|σ| − σ sat(σ/φ)) ≥ 0 and only ultimate
-//!   boundedness holds, so [`Bound::NotClaimed`] there (SPEC §5).
+//!   boundedness holds, so [`Bound::NotClaimed`] there ([method §5](dobc_core::method#5-theorem-2-adaptive-controller-eqs-2229)).
 //! - [`DisturbanceClass::Constant`]: no ḋ term; [`DisturbanceClass::TimeVarying`]:
 //!   the ISS form adds |d̃| |ḋ|.
 //! - [`ObserverCoupling::Ignored`]: the paper's statement; with
@@ -545,7 +545,7 @@ pub fn fit_w_star<const N: usize, const K: usize, A: Approximator<f64, N, K>>(
 /// grid as [`fit_w_star`]: W* = argmin Σ‖Δf(x) − Wᵀφ(x)‖² + μ‖W‖²_F with
 /// μ = `relative_mu` · tr(AᵀA)/K (A the grid's basis matrix), solved by
 /// Cholesky of AᵀA + μI. Why: a Gaussian network with wide, close nodes
-/// (SPEC 7: width 1, spacing 2/9) is nearly collinear on a small region, so
+/// ([method §7](dobc_core::method#7-canonical-scenarios): width 1, spacing 2/9) is nearly collinear on a small region, so
 /// the plain fit's W* has a huge norm (its W*ᵀφ is fine, but eq. 29's
 /// ½tr(W̃ᵀΓ⁻¹W̃) then swamps V); any W* with ‖Δf − W*ᵀφ‖ ≤ ε* meets
 /// Assumption 1, and the ridge one trades a slightly larger ε* for a small

@@ -1,4 +1,4 @@
-//! The trajectory check: V along a simulated run (SPEC §9).
+//! The trajectory check: V along a simulated run ([method §9](dobc_core::method#9-checking-a-stability-claim-and-what-the-checks-found)).
 //!
 //! The run is the scenario's own fixed-step RK4 (the states `dobc run`
 //! records). Between consecutive steps V may not rise by more than

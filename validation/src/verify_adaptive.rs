@@ -168,7 +168,7 @@ impl std::fmt::Display for AdaptiveVerifyReport {
             writeln!(
                 f,
                 "note: the paper's formula is exceeded at {} in-layer states where the corrected one is exceeded at {}: \
-                 the observer coupling -d~ l(Df + g1 Du) (SPEC 5, open point) shows there, where nothing is claimed. \
+                 the observer coupling -d~ l(Df + g1 Du) (docs/method.md section 5, open point) shows there, where nothing is claimed. \
                  With s = sign the bound is claimed there too, and the pointwise search refutes it near sigma = 0 (tests/theorem2.rs).",
                 self.paper.inside_exceeded, self.corrected.inside_exceeded
             )?;
@@ -178,7 +178,7 @@ impl std::fmt::Display for AdaptiveVerifyReport {
                 writeln!(
                     f,
                     "why it fails: the observer also sees l(Df + g1 Du), so d~' = d' - lambda d~ - l(Df + g1 Du) \
-                     (SPEC 5, open point); the cross term -d~ l(Df + g1 Du) is missing from the paper's bound. \
+                     (docs/method.md section 5, open point); the cross term -d~ l(Df + g1 Du) is missing from the paper's bound. \
                      With it (the corrected input-to-state bound) the claim holds along this run."
                 )?;
             } else {
@@ -232,7 +232,7 @@ fn rbf_of(name: &str, approximator: &dobc_scenarios::ApproximatorSpec) -> Result
             },
         ) => Ok(GaussianRbf::new(RbfLayout::diagonal(*from, *to, *width)?)),
         _ => Err(not_applicable(
-            "the Theorem 2 check supports the Gaussian network with 10 diagonal nodes (SPEC 7's design) only".into(),
+            "the Theorem 2 check supports the Gaussian network with 10 diagonal nodes (the design of docs/method.md section 7) only".into(),
         )),
     }
 }

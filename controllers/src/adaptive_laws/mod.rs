@@ -2,7 +2,7 @@
 //! [`dobc_core::AdaptiveLaw`] implementations.
 //!
 //! Each law is the paper's by default. The standard robustness fixes of
-//! Remark 5 (SPEC §5) are options, off by default: a dead zone |σ| < δ in
+//! Remark 5 ([method §5](dobc_core::method#5-theorem-2-adaptive-controller-eqs-2229)) are options, off by default: a dead zone |σ| < δ in
 //! which the law stops learning, σ-modification (leakage) −ν·gain·θ̂, and for
 //! Ŵ a projection onto ‖Ŵ‖_F ≤ M (the set Ω_f after eq. 23).
 

@@ -1,4 +1,4 @@
-//! The robustness options shared by the adaptive laws (SPEC §5, Remark 5).
+//! The robustness options shared by the adaptive laws ([method §5](dobc_core::method#5-theorem-2-adaptive-controller-eqs-2229), Remark 5).
 
 use dobc_core::{ParameterError, Scalar, ToScalar, cast, require_non_negative, require_positive, to_f64};
 
@@ -8,7 +8,7 @@ use dobc_core::{ParameterError, Scalar, ToScalar, cast, require_non_negative, re
 /// - Dead zone δ > 0: while |σ| < δ the law's learning term is zero (the
 ///   estimate only leaks, if leakage is on). With s = sat(σ/φ), δ = φ stops
 ///   learning inside the boundary layer, where Theorem 2's bound does not
-///   hold anyway (SPEC §5).
+///   hold anyway ([method §5](dobc_core::method#5-theorem-2-adaptive-controller-eqs-2229)).
 /// - Leakage ν ≥ 0: the law gains a term −ν·G·θ̂ (G its gain matrix or
 ///   constant), which keeps the estimate bounded when σ never settles.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -1,5 +1,5 @@
 //! pendulum-tracking written out by hand as one fused function: the yardstick
-//! for the composed loop's overhead. Same mathematics as SPEC §6–§7
+//! for the composed loop's overhead. Same mathematics as method §6–§7
 //! (eq. 14 with sat, NDO p = x2, d = 0.5 + 0.3 sin 2t,
 //! x_d = [0.1 sin t, 0.1 cos t], RK4), no traits, no generics, no checks.
 //!
