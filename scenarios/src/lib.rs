@@ -23,6 +23,7 @@ mod run;
 mod run_status;
 mod sampling;
 mod spec;
+mod spec_observer;
 mod variants;
 
 pub use adaptive::{SUPPORTED_NODE_COUNTS, SpecApproximator};
@@ -39,4 +40,5 @@ pub use run::{LoopVisitor, RowSink, Summary, column_names, run, sampled_column_n
 pub use run_status::{RunOutcome, RunStatus};
 pub use sampling::{MAX_SEED, SampledParts, sampled_parts};
 pub use spec::*;
+pub use spec_observer::{MAX_SPEC_OBSERVER_STATES, SpecObserver, SpecObserverState};
 pub use variants::VARIANT_NAMES;

@@ -3,6 +3,7 @@
 use crate::adaptive::{self, SpecApproximator};
 use crate::build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference, switching, vector};
 use crate::observer::{self as obs, SUPPORTED_EXOSYSTEM_STATES};
+use crate::spec_observer::SpecObserver;
 use crate::{ScenarioError, spec::*};
 use dobc_controllers::{
     AdaptiveSmcController, ErrorBoundLaw, InputBoundEstimator, IntegralSurface, NoBoundEstimator,
@@ -145,26 +146,33 @@ impl<T: Scalar, V: LoopVisitor<T>> Parts<'_, T, V> {
                 check_observer_gain(ndo.gain(), &self.x0, truth.nominal())?;
                 self.with_observer(truth, ndo)
             }
-            ObserverSpec::Eso { bandwidth } => self.with_observer(truth, obs::eso::<T>(*bandwidth)?),
-            ObserverSpec::Sto { rate_bound } => self.with_observer(truth, obs::sto::<T>(*rate_bound)?),
+            // The other observers share one closed loop per plant and
+            // controller (`SpecObserver`, dispatched at run time).
+            ObserverSpec::Eso { bandwidth } => self.with_observer(truth, SpecObserver::Eso(obs::eso::<T>(*bandwidth)?)),
+            ObserverSpec::Sto { rate_bound } => {
+                self.with_observer(truth, SpecObserver::Sto(obs::sto::<T>(*rate_bound)?))
+            }
             spec @ (ObserverSpec::Harmonic { .. } | ObserverSpec::HoNdo { .. }) => {
                 let m = obs::exosystem_states(spec).unwrap_or(0);
                 // One arm per entry of SUPPORTED_EXOSYSTEM_STATES.
-                match m {
-                    2 => self.with_observer(truth, obs::exosystem::<T, 2>(spec)?),
-                    3 => self.with_observer(truth, obs::exosystem::<T, 3>(spec)?),
-                    4 => self.with_observer(truth, obs::exosystem::<T, 4>(spec)?),
-                    5 => self.with_observer(truth, obs::exosystem::<T, 5>(spec)?),
-                    _ => Err(ScenarioError::invalid(
-                        match spec {
-                            ObserverSpec::HoNdo { .. } => "observer.poles",
-                            _ => "observer.omegas",
-                        },
-                        format!(
-                            "an exosystem of {m} states is not compiled in (supported: {SUPPORTED_EXOSYSTEM_STATES:?})"
-                        ),
-                    )),
-                }
+                let observer = match m {
+                    2 => SpecObserver::Exosystem2(obs::exosystem::<T, 2>(spec)?),
+                    3 => SpecObserver::Exosystem3(obs::exosystem::<T, 3>(spec)?),
+                    4 => SpecObserver::Exosystem4(obs::exosystem::<T, 4>(spec)?),
+                    5 => SpecObserver::Exosystem5(obs::exosystem::<T, 5>(spec)?),
+                    _ => {
+                        return Err(ScenarioError::invalid(
+                            match spec {
+                                ObserverSpec::HoNdo { .. } => "observer.poles",
+                                _ => "observer.omegas",
+                            },
+                            format!(
+                                "an exosystem of {m} states is not compiled in (supported: {SUPPORTED_EXOSYSTEM_STATES:?})"
+                            ),
+                        ));
+                    }
+                };
+                self.with_observer(truth, observer)
             }
         }
     }
@@ -437,15 +445,20 @@ pub struct Summary {
 }
 
 /// Streams rows to a [`RowSink`] and keeps the [`Summary`] figures.
-struct RowRecorder<'a, O, C, K> {
+///
+/// The sink is a trait object: one row per recorded step goes through one
+/// indirect call, and the closed loops are compiled once per scalar type
+/// instead of once per sink type (the build cost of the runner grows with
+/// plants × observers × controllers; the sinks no longer multiply it).
+struct RowRecorder<'a, O, C> {
     observer: &'a O,
     controller: &'a C,
-    sink: &'a mut K,
+    sink: &'a mut dyn RowSink,
     values: Vec<Option<f64>>,
     summary: Summary,
 }
 
-impl<O, C, K: RowSink> RowRecorder<'_, O, C, K> {
+impl<O, C> RowRecorder<'_, O, C> {
     /// Fills the row's values up to the component diagnostics.
     fn fill<T: Scalar>(
         &mut self,
@@ -490,8 +503,8 @@ impl<O, C, K: RowSink> RowRecorder<'_, O, C, K> {
     }
 }
 
-impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>, K: RowSink>
-    Recorder<T, LoopState<T, N, O::State, C::State>, LoopOutput<T, N>> for RowRecorder<'_, O, C, K>
+impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>>
+    Recorder<T, LoopState<T, N, O::State, C::State>, LoopOutput<T, N>> for RowRecorder<'_, O, C>
 {
     fn record(&mut self, t: T, s: &LoopState<T, N, O::State, C::State>, o: &LoopOutput<T, N>) -> std::io::Result<()> {
         self.fill(t, &s.x, o, &s.observer, &s.controller);
@@ -511,8 +524,8 @@ type DigitalRunState<T, O, C> = SampledState<
 
 /// One row per sample (method §11): the contract columns, the truth's, the
 /// components', then [`sampled_column_names`].
-impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>, K: RowSink>
-    Recorder<T, DigitalRunState<T, O, C>, DigitalOutput<T, N>> for RowRecorder<'_, O, C, K>
+impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>>
+    Recorder<T, DigitalRunState<T, O, C>, DigitalOutput<T, N>> for RowRecorder<'_, O, C>
 {
     fn record(&mut self, t: T, s: &DigitalRunState<T, O, C>, o: &DigitalOutput<T, N>) -> std::io::Result<()> {
         self.fill(
@@ -532,13 +545,13 @@ impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>, K: RowSink>
     }
 }
 
-struct RunVisitor<'a, K> {
+struct RunVisitor<'a> {
     spec: &'a ScenarioSpec,
     record_every: usize,
-    sink: &'a mut K,
+    sink: &'a mut dyn RowSink,
 }
 
-impl<T: Scalar, K: RowSink> LoopVisitor<T> for RunVisitor<'_, K> {
+impl<T: Scalar> LoopVisitor<T> for RunVisitor<'_> {
     type Output = Result<Summary, ScenarioError>;
 
     fn visit<P, O, C, R>(
