@@ -1,5 +1,6 @@
 //! Where the K Gaussian nodes sit and how wide they are.
 
+use alloc::format;
 use dobc_core::nalgebra::{SMatrix, SVector};
 use dobc_core::{ParameterError, Scalar, lit, require_finite, require_positive, to_f64};
 

@@ -14,6 +14,10 @@
 //! # Ok::<(), dobc_core::ParameterError>(())
 //! ```
 
+#![cfg_attr(not(feature = "std"), no_std)]
+
+extern crate alloc;
+
 mod gaussian_rbf;
 mod layout;
 mod normalized_gaussian;

@@ -1,6 +1,11 @@
 //! Theorem 2's adaptive controller, eq. (25).
 
 use crate::{BoundEstimator, ErrorBoundSignal, SmcController, WeightSignal};
+use alloc::{
+    string::{String, ToString},
+    vec,
+    vec::Vec,
+};
 use dobc_core::nalgebra::{SMatrix, SVector, Vector1};
 use dobc_core::{
     AdaptiveLaw, Approximator, ConstantGradient, ControlAction, Controller, ControllerInput, EvalError, ParameterError,

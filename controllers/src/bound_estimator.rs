@@ -1,6 +1,7 @@
 //! The optional input-uncertainty bound estimator of eqs. (25) and (28).
 
 use crate::{InputBoundSignal, Regressor};
+use alloc::{format, string::String, vec::Vec};
 use dobc_core::nalgebra::SVector;
 use dobc_core::{AdaptiveLaw, OdeState, ParameterError, Scalar, ToScalar};
 

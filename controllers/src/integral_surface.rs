@@ -1,6 +1,7 @@
 //! The integral sliding surface of Utkin & Shi (1996): σ(0) = 0, no
 //! reaching phase.
 
+use alloc::{format, string::String, vec};
 use dobc_core::nalgebra::{SVector, Vector1};
 use dobc_core::{
     ConstantGradient, EvalError, LinearSurface, ParameterError, ReferencePoint, Scalar, SlidingDynamics,

@@ -13,6 +13,10 @@
 //!   for Δu ([`InputBoundEstimator`] with [`InputBoundLaw`], eq. 28, or
 //!   [`NoBoundEstimator`]).
 
+#![cfg_attr(not(feature = "std"), no_std)]
+
+extern crate alloc;
+
 mod adaptive_laws;
 mod adaptive_smc;
 mod bound_estimator;

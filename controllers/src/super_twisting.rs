@@ -1,6 +1,11 @@
 //! The super-twisting controller (Levant 1993) on any sliding surface, with
 //! the observer's estimate.
 
+use alloc::{
+    string::{String, ToString},
+    vec,
+    vec::Vec,
+};
 use dobc_core::nalgebra::{SVector, Vector1};
 use dobc_core::{
     ControlAction, Controller, ControllerInput, EvalError, ParameterError, ReferencePoint, Scalar, Sign,

@@ -1,7 +1,9 @@
 //! The nonsingular terminal sliding surface of Feng, Yu & Man (2002), for a
 //! second-order plant.
 
-use dobc_core::nalgebra::Vector2;
+use alloc::format;
+// The f64 float functions through simba: std's with `std`, libm's without.
+use dobc_core::nalgebra::{ComplexField, Vector2};
 use dobc_core::{
     EvalError, ParameterError, ReferencePoint, Scalar, SlidingDynamics, SlidingSurface, ToScalar, VectorFields, cast,
     lit, to_f64,
@@ -102,7 +104,7 @@ impl<T: Scalar> NonsingularTerminalSurface<T> {
     pub fn time_on_surface(&self, e1: f64) -> f64 {
         let (p, q) = (f64::from(self.p), f64::from(self.q));
         let beta = to_f64(self.beta);
-        p * e1.abs().powf(1.0 - q / p) / (beta.powf(q / p) * (p - q))
+        p * ComplexField::powf(e1.abs(), 1.0 - q / p) / (ComplexField::powf(beta, q / p) * (p - q))
     }
 }
 

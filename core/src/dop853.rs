@@ -3,6 +3,8 @@
 use crate::state::offset;
 use crate::step_control::{AcceptedStep, AdaptiveStepper, StepControl};
 use crate::{EvalError, OdeState, ParameterError, Rate, Scalar, SimError, System, lit, to_f64};
+// The f64 float functions through simba: std's with `std`, libm's without.
+use nalgebra::ComplexField;
 
 /// Settings of the Dormand–Prince 8(5,3) integrator of Hairer, Nørsett &
 /// Wanner (Solving ODEs I, §II.10), the method of Fortran's and SciPy's
@@ -104,7 +106,7 @@ impl<T: Scalar, S: System<T>> AdaptiveStepper<T, S> for Dop853Stepper<T, S> {
             let (y_next, e5, e3) = trial(system, t, y, &first.derivative, h)?;
             let r5 = to_f64(S::State::error_ratio(&e5, y, &y_next, c.atol(), c.rtol()));
             let r3 = to_f64(S::State::error_ratio(&e3, y, &y_next, c.atol(), c.rtol()));
-            let deno = (r5 * r5 + 0.01 * r3 * r3).sqrt();
+            let deno = ComplexField::sqrt(r5 * r5 + 0.01 * r3 * r3);
             let err = if deno > 0.0 { r5 * r5 / deno } else { 0.0 };
             if !err.is_finite() {
                 return Err(SimError::NonFiniteState { t: to_f64(t + h) });
@@ -117,7 +119,7 @@ impl<T: Scalar, S: System<T>> AdaptiveStepper<T, S> for Dop853Stepper<T, S> {
                     let mut factor = if err == 0.0 {
                         6.0
                     } else {
-                        (0.9 * err.powf(-1.0 / 8.0)).clamp(0.333, 6.0)
+                        (0.9 * ComplexField::powf(err, -1.0 / 8.0)).clamp(0.333, 6.0)
                     };
                     if self.after_rejection {
                         factor = factor.min(1.0);
@@ -135,7 +137,7 @@ impl<T: Scalar, S: System<T>> AdaptiveStepper<T, S> for Dop853Stepper<T, S> {
             }
             self.rejected += 1;
             self.after_rejection = true;
-            self.h = h * lit::<T>((0.9 * err.powf(-1.0 / 8.0)).max(0.333));
+            self.h = h * lit::<T>((0.9 * ComplexField::powf(err, -1.0 / 8.0)).max(0.333));
             if self.h < c.h_min() {
                 return Err(SimError::StepSizeTooSmall {
                     t: to_f64(t),

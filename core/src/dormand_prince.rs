@@ -3,6 +3,8 @@
 use crate::state::offset;
 use crate::step_control::{AcceptedStep, AdaptiveStepper, StepControl};
 use crate::{EvalError, OdeState, ParameterError, Rate, Scalar, SimError, System, ToScalar, lit, to_f64};
+// The f64 float functions through simba: std's with `std`, libm's without.
+use nalgebra::ComplexField;
 
 /// Settings of the Dormand–Prince 5(4) integrator.
 ///
@@ -113,7 +115,7 @@ impl<T: Scalar, S: System<T>> DormandPrinceStepper<T, S> {
             let factor = if ratio_f == 0.0 {
                 5.0
             } else {
-                (0.9 * ratio_f.powf(-0.2)).clamp(0.2, 5.0)
+                (0.9 * ComplexField::powf(ratio_f, -0.2)).clamp(0.2, 5.0)
             };
             if ratio_f <= 1.0 {
                 let t_next = if last { t_max } else { t + h };

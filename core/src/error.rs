@@ -131,7 +131,10 @@ pub enum SimError {
     /// A bad run setting (horizon, step, record interval).
     #[error(transparent)]
     Parameter(#[from] ParameterError),
-    /// The recorder failed (for example, a disk write).
+    /// The recorder failed (for example, a disk write). Only with the
+    /// `std` feature, as the recorder-driven runs: code that builds without
+    /// it matches `SimError` with a wildcard arm.
+    #[cfg(feature = "std")]
     #[error("recorder failed: {0}")]
     Record(#[from] std::io::Error),
 }

@@ -1,5 +1,6 @@
 //! The Routh–Hurwitz test for the sliding-surface polynomial (SPEC §2).
 
+use alloc::vec::Vec;
 use thiserror::Error;
 
 /// Why a polynomial is not Hurwitz.

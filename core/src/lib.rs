@@ -43,6 +43,8 @@
 //! assert!((end.state[0] - (-1.0f64).exp()).abs() < 1e-12);
 //! ```
 
+#![cfg_attr(not(feature = "std"), no_std)]
+
 extern crate alloc;
 
 #[doc = include_str!("../method.md")]
@@ -95,8 +97,12 @@ pub use reference::{ConstantReference, FnReference, Reference, ReferencePoint, S
 pub use rk4::{Rk4, rk4_step_with};
 pub use sampled_system::{Held, Sample, SampleOf, SampledState, SampledSystem};
 pub use scalar::{Scalar, dot, lit, to_f64, vec_to_f64};
-pub use simulate::{Discard, Integrator, Recorder, RunEnd, RunSettings, simulate};
-pub use simulate_sampled::{SampledRunEnd, SampledSettings, SampledStateOf, simulate_sampled};
+#[cfg(feature = "std")]
+pub use simulate::{Discard, Recorder, simulate};
+pub use simulate::{Integrator, RunEnd, RunSettings};
+#[cfg(feature = "std")]
+pub use simulate_sampled::simulate_sampled;
+pub use simulate_sampled::{SampledRunEnd, SampledSettings, SampledStateOf};
 pub use state::{OdeState, offset};
 pub use step_control::{AcceptedStep, AdaptiveStepper, StepControl};
 pub use surface::{ConstantGradient, LinearSurface, SlidingDynamics, SlidingSurface};

@@ -1,6 +1,7 @@
 //! Reference trajectories x_d(t) and their derivatives ẋ_d(t).
 
 use crate::{ParameterError, Scalar, ToScalar, cast, cast_matrix, error::require_finite, to_f64};
+use alloc::format;
 use nalgebra::SVector;
 
 /// The desired state and its time derivative at one time.

@@ -1,5 +1,6 @@
 //! The one scalar bound used throughout dobc.
 
+use alloc::vec::Vec;
 use nalgebra::RealField;
 
 /// The scalar type of every dobc computation: `f32`, `f64`, or any other

@@ -1,7 +1,12 @@
 //! Running a system over a horizon and handing each step to a recorder.
 
+use alloc::format;
+
+#[cfg(feature = "std")]
 use crate::step_control::AdaptiveStepper;
-use crate::{Dop853, DormandPrince45, ParameterError, Rk4, Scalar, SimError, System, error::require_positive, to_f64};
+use crate::{Dop853, DormandPrince45, ParameterError, Scalar, error::require_positive, to_f64};
+#[cfg(feature = "std")]
+use crate::{Rk4, SimError, System};
 
 /// Which integrator a run uses.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -67,7 +72,7 @@ impl<T: Scalar> RunSettings<T> {
             if to_f64(h) > span {
                 return Err(ParameterError::new("dt", to_f64(h), format!("<= t_end - t0 = {span}")));
             }
-            let steps = (span / to_f64(h)).ceil();
+            let steps = nalgebra::ComplexField::ceil(span / to_f64(h));
             if steps.is_nan() || steps > Self::MAX_STEPS as f64 {
                 return Err(ParameterError::new(
                     "dt",
@@ -91,6 +96,9 @@ impl<T: Scalar> RunSettings<T> {
 /// [`Recorder::observe`] sees every step (for metrics at full resolution);
 /// [`Recorder::record`] only the rows due by [`RunSettings::record_every`]
 /// and the last one. Both get the time, the state and the signals there.
+///
+/// Needs the `std` feature (a recorder writes through `std::io`).
+#[cfg(feature = "std")]
 pub trait Recorder<T, S, O> {
     /// Records one row.
     fn record(&mut self, t: T, state: &S, output: &O) -> std::io::Result<()>;
@@ -99,6 +107,7 @@ pub trait Recorder<T, S, O> {
     fn observe(&mut self, _t: T, _state: &S, _output: &O) {}
 }
 
+#[cfg(feature = "std")]
 impl<T, S, O, F: FnMut(T, &S, &O) -> std::io::Result<()>> Recorder<T, S, O> for F {
     #[inline]
     fn record(&mut self, t: T, state: &S, output: &O) -> std::io::Result<()> {
@@ -107,9 +116,11 @@ impl<T, S, O, F: FnMut(T, &S, &O) -> std::io::Result<()>> Recorder<T, S, O> for 
 }
 
 /// A recorder that keeps nothing.
+#[cfg(feature = "std")]
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Discard;
 
+#[cfg(feature = "std")]
 impl<T, S, O> Recorder<T, S, O> for Discard {
     #[inline]
     fn record(&mut self, _t: T, _state: &S, _output: &O) -> std::io::Result<()> {
@@ -138,6 +149,7 @@ pub struct RunEnd<T, S, O> {
 /// Row bookkeeping shared by the fixed-step and adaptive drivers: every K-th
 /// step is recorded; the most recent unrecorded row is kept so that the last
 /// one can always be written, also when a run ends in an error.
+#[cfg(feature = "std")]
 pub(crate) struct Rows<'r, T, S, O, R: Recorder<T, S, O>> {
     pub(crate) recorder: &'r mut R,
     pub(crate) every: usize,
@@ -145,6 +157,7 @@ pub(crate) struct Rows<'r, T, S, O, R: Recorder<T, S, O>> {
     pub(crate) pending: Option<(T, S, O)>,
 }
 
+#[cfg(feature = "std")]
 impl<T: Copy, S: Clone, O: Clone, R: Recorder<T, S, O>> Rows<'_, T, S, O, R> {
     pub(crate) fn push(&mut self, step: usize, t: T, state: &S, output: &O) -> std::io::Result<()> {
         self.recorder.observe(t, state, output);
@@ -181,6 +194,9 @@ impl<T: Copy, S: Clone, O: Clone, R: Recorder<T, S, O>> Rows<'_, T, S, O, R> {
 /// accumulated sum), and the last step ends exactly at `t_end`. A run that
 /// fails writes its record up to the last state it could evaluate, then
 /// returns the error.
+///
+/// Needs the `std` feature (the [`Recorder`] writes through `std::io`).
+#[cfg(feature = "std")]
 pub fn simulate<T, S, R>(
     system: &S,
     y0: S::State,
@@ -224,8 +240,10 @@ where
 }
 
 /// Where a driver stopped: time, state, accepted steps, evaluations.
+#[cfg(feature = "std")]
 type Driven<T, S> = (T, S, usize, usize);
 
+#[cfg(feature = "std")]
 fn run_rk4<T, S, R>(
     system: &S,
     y0: S::State,
@@ -282,6 +300,7 @@ where
     Ok((settings.t_end, y, n_steps, 4 * n_steps))
 }
 
+#[cfg(feature = "std")]
 fn run_adaptive<T, S, R, A>(
     system: &S,
     y0: S::State,

@@ -1,11 +1,15 @@
 //! Running a sampled-data system over a horizon: a sample every period,
 //! the continuous part integrated in between (method §11).
 
+#[cfg(feature = "std")]
 use crate::simulate::Rows;
+#[cfg(feature = "std")]
 use crate::step_control::AdaptiveStepper;
+#[cfg(feature = "std")]
+use crate::{Held, OdeState, Recorder, Rk4, SimError, System, lit};
 use crate::{
-    Held, Integrator, OdeState, ParameterError, Recorder, Rk4, RunEnd, RunSettings, SampledState, SampledSystem,
-    Scalar, SimError, System, error::require_positive, lit, to_f64,
+    Integrator, ParameterError, RunEnd, RunSettings, SampledState, SampledSystem, Scalar, error::require_positive,
+    to_f64,
 };
 
 /// Horizon, sample period, the integrator of the continuous part between
@@ -98,6 +102,9 @@ pub type SampledRunEnd<T, S> = RunEnd<T, SampledStateOf<T, S>, <S as SampledSyst
 /// [`RunEnd::evaluations`] its rate evaluations plus one per sample. A run
 /// that fails writes its record up to the last sample it could evaluate,
 /// then returns the error.
+///
+/// Needs the `std` feature (the [`Recorder`] writes through `std::io`).
+#[cfg(feature = "std")]
 pub fn simulate_sampled<T, S, R>(
     system: &S,
     y0: SampledStateOf<T, S>,
@@ -193,9 +200,11 @@ where
 }
 
 /// The continuous state, integration steps and evaluations after a sample.
+#[cfg(feature = "std")]
 type Advanced<C> = (C, usize, usize);
 
 /// [t, t_next] in ⌈(t_next − t)/h⌉ equal RK4 substeps.
+#[cfg(feature = "std")]
 fn rk4_over<T: Scalar, H: System<T>>(
     held: &H,
     t: T,
@@ -216,6 +225,7 @@ fn rk4_over<T: Scalar, H: System<T>>(
 }
 
 /// [t, t_next] with a fresh adaptive stepper.
+#[cfg(feature = "std")]
 fn adaptive_over<T: Scalar, H: System<T>, A: AdaptiveStepper<T, H>>(
     held: &H,
     t: T,

@@ -1,6 +1,7 @@
 //! The exosystem d = Cξ, ξ̇ = Aξ that generates the disturbance class an
 //! exosystem observer estimates exactly (W.-H. Chen 2004; Kim, Rew & Kim 2010).
 
+use alloc::{format, string::String, vec::Vec};
 use dobc_core::nalgebra::{SMatrix, SVector};
 use dobc_core::{ParameterError, Scalar, ToScalar, cast, lit, to_f64};
 

@@ -3,6 +3,7 @@
 
 use crate::Exosystem;
 use crate::pole_placement::{characteristic_polynomial, place_observer_poles};
+use alloc::{format, vec};
 use dobc_core::nalgebra::{SMatrix, SVector};
 use dobc_core::{
     DisturbanceObserver, Estimate, EvalError, ParameterError, Scalar, ToScalar, VectorFields, cast_matrix, lit,

@@ -1,5 +1,6 @@
 //! The design function p(x) of the NDO and its gradient l(x) = ∂p/∂x (eq. 10).
 
+use alloc::format;
 use dobc_core::nalgebra::SVector;
 use dobc_core::{ParameterError, Scalar, ToScalar, VectorFields, cast_matrix, require_finite, to_f64};
 

@@ -29,6 +29,10 @@
 //! own error bound (its Lyapunov function eᵀPe, checked in dobc-validation)
 //! bounds d̃.
 
+#![cfg_attr(not(feature = "std"), no_std)]
+
+extern crate alloc;
+
 mod eso;
 mod exosystem;
 mod exosystem_observer;

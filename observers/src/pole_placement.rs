@@ -14,6 +14,7 @@
 //! (Faddeev–LeVerrier) and compared with φ, so an ill-conditioned pair is
 //! reported rather than returned with the wrong poles.
 
+use alloc::{format, vec};
 use dobc_core::ParameterError;
 use dobc_core::nalgebra::{DMatrix, DVector, SMatrix, SVector};
 

@@ -9,6 +9,8 @@
 //! - [`Gyro`]: the chaotic symmetric gyro of eq. (41), with the paper's
 //!   split into a nominal model, Δf = β sin x1 and d = f sin(ωt) sin x1.
 
+#![cfg_attr(not(feature = "std"), no_std)]
+
 mod component;
 mod disturbance;
 mod gyro;

@@ -1,5 +1,6 @@
 //! The check Γ ≻ 0, Λ ≻ 0 of eqs. (26) and (28).
 
+use alloc::format;
 use dobc_core::nalgebra::{Cholesky, DMatrix, SMatrix, SymmetricEigen};
 use dobc_core::{ParameterError, Scalar, require_finite, to_f64};
 

@@ -1,6 +1,7 @@
 //! Eq. (26): the update law of the RBF weights Ŵ.
 
 use crate::adaptive_laws::{Modification, require_symmetric_positive_definite};
+use alloc::format;
 use dobc_core::nalgebra::{SMatrix, SVector};
 use dobc_core::{
     AdaptiveLaw, ParameterError, Scalar, ToScalar, cast, cast_matrix, lit, require_finite, require_positive, to_f64,
