@@ -41,8 +41,16 @@ impl<T: Scalar> RunSettings<T> {
     /// 2⁵³, so that step times t0 + n·h stay exact in n. [`Self::validate`]
     /// refuses an RK4 horizon needing more, and an adaptive run that reaches
     /// it ends with an error. Commands set much lower limits of their own
-    /// (`dobc run --max-steps`).
-    pub const MAX_STEPS: usize = 1_000_000_000_000;
+    /// (`dobc run --max-steps`). On a 32-bit target (a microcontroller) it
+    /// is `usize::MAX`, about 4.3 · 10⁹.
+    pub const MAX_STEPS: usize = {
+        const WANTED: u64 = 1_000_000_000_000;
+        if WANTED > usize::MAX as u64 {
+            usize::MAX
+        } else {
+            WANTED as usize
+        }
+    };
 
     /// Fixed-step RK4 from 0 to `t_end` with step `h`, recording every step.
     pub fn rk4(t_end: T, h: T) -> Result<Self, ParameterError> {
