@@ -1,5 +1,6 @@
 //! The Routh–Hurwitz test for the sliding-surface polynomial ([method §2](crate::method#2-sliding-surfaces)).
 
+use alloc::vec::Vec;
 use thiserror::Error;
 
 /// Why a polynomial is not Hurwitz.
