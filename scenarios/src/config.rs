@@ -458,6 +458,16 @@ fn serde_error(text: &str, doc: &Spanned<DeTable<'_>>, e: &toml::de::Error) -> C
     };
     let mut path = Vec::new();
     path_at(doc.get_ref(), &span, &mut path);
+    // A missing field is missing from a table: a path that ends at a plain
+    // value (the first key of the file, for a field missing at the top)
+    // names where the report points, not the table that lacks the field.
+    if message.starts_with("missing field `") {
+        let mut all = Vec::new();
+        flatten(doc.get_ref(), &[], &mut all);
+        while !path.is_empty() && !all.iter().any(|(p, _)| p.len() > path.len() && p.starts_with(&path)) {
+            path.pop();
+        }
+    }
     let mut at = span;
     // A message naming a field (`unknown field `x``, `missing field `x``)
     // completes the path. An internally tagged section reports it at the

@@ -157,3 +157,18 @@ fn dumped_file_has_comments_with_units() {
     assert!(text.contains("t_end = 30.0  # horizon (s)"), "{text}");
     assert!(text.contains("dt = 0.001  # RK4 step (s)"), "{text}");
 }
+
+#[test]
+fn a_missing_top_level_field_is_named_alone() {
+    let err = from_toml("name = \"x\"\n").unwrap_err();
+    assert_eq!(err.key.as_deref(), Some("plant"), "{err}");
+    // And inside a table: the table's path and the field.
+    let text = to_toml(&canonical("pendulum-sat").unwrap()).unwrap();
+    let bad: String = text
+        .lines()
+        .filter(|l| !l.starts_with("pole_mass = "))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let err = from_toml(&bad).unwrap_err();
+    assert_eq!(err.key.as_deref(), Some("plant.pole_mass"), "{err}");
+}
