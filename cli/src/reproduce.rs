@@ -30,7 +30,7 @@ pub struct ReproduceArgs {
     /// Shorten every scenario to this horizon (s); the paper checks are then not meaningful.
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = crate::number)]
     t_end: Option<f64>,
-    /// Refuse a scenario of more integration steps than this (reproduce keeps every run's rows for the figures).
+    /// Refuse a scenario of more integration steps than this (a bound on the work; the figures' traces are decimated, so memory does not grow with it).
     #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_STEPS_REPRODUCE, allow_hyphen_values = true, value_parser = crate::count_at_least_one)]
     max_steps: u64,
 }
