@@ -456,14 +456,14 @@ fn serde_error(text: &str, doc: &Spanned<DeTable<'_>>, e: &toml::de::Error) -> C
             message,
         };
     };
-    let mut path = Vec::new();
-    path_at(doc.get_ref(), &span, &mut path);
+    // Every key of the document with its range, read once for the searches below.
+    let mut all = Vec::new();
+    flatten(doc.get_ref(), &[], &mut all);
+    let mut path = path_at(&all, &span);
     // A missing field is missing from a table: a path that ends at a plain
     // value (the first key of the file, for a field missing at the top)
     // names where the report points, not the table that lacks the field.
     if message.starts_with("missing field `") {
-        let mut all = Vec::new();
-        flatten(doc.get_ref(), &[], &mut all);
         while !path.is_empty() && !all.iter().any(|(p, _)| p.len() > path.len() && p.starts_with(&path)) {
             path.pop();
         }
@@ -475,8 +475,6 @@ fn serde_error(text: &str, doc: &Spanned<DeTable<'_>>, e: &toml::de::Error) -> C
     if let Some(field) = quoted_field(&message)
         && path.last().map(String::as_str) != Some(field)
     {
-        let mut all = Vec::new();
-        flatten(doc.get_ref(), &[], &mut all);
         let below = all
             .into_iter()
             .find(|(p, _)| p.len() > path.len() && p.starts_with(&path) && p.last().map(String::as_str) == Some(field));
@@ -490,7 +488,7 @@ fn serde_error(text: &str, doc: &Spanned<DeTable<'_>>, e: &toml::de::Error) -> C
     }
     // A type error inside an internally tagged section is reported at the
     // section too: find the value the message quotes below it.
-    else if let Some((p, r)) = mistyped_value_below(text, doc.get_ref(), &path, &message) {
+    else if let Some((p, r)) = mistyped_value_below(text, all, &path, &message) {
         path = p;
         at = r;
     }
@@ -502,11 +500,12 @@ fn serde_error(text: &str, doc: &Spanned<DeTable<'_>>, e: &toml::de::Error) -> C
 }
 
 /// For `invalid type: string "1.0", expected f64` (or `invalid value: …`)
-/// reported at the section `path`: the key below it whose value is the one
-/// quoted — its source text, or (when none is quoted) its kind.
+/// reported at the section `path`: the key below it (among `all`, the
+/// document's [`flatten`]ed keys) whose value is the one quoted — its
+/// source text, or (when none is quoted) its kind.
 fn mistyped_value_below(
     text: &str,
-    doc: &DeTable<'_>,
+    all: Vec<(Vec<String>, Range<usize>)>,
     path: &[String],
     message: &str,
 ) -> Option<(Vec<String>, Range<usize>)> {
@@ -518,8 +517,6 @@ fn mistyped_value_below(
     // or a bare kind (`sequence`, `map`).
     let literal = what.find(['"', '`']).map(|i| what[i..].trim_matches('`').to_string());
     let kind = what.split([' ', '`', '"']).next().unwrap_or_default();
-    let mut all = Vec::new();
-    flatten(doc, &[], &mut all);
     let below: Vec<(Vec<String>, Range<usize>)> = all
         .into_iter()
         .filter(|(p, _)| p.len() > path.len() && p.starts_with(path))
@@ -595,18 +592,15 @@ fn flatten_value(value: &Spanned<DeValue<'_>>, path: &[String], out: &mut Vec<(V
     }
 }
 
-/// The dotted path of the smallest key-and-value range of the document that
-/// contains `span` (the deepest, on a tie).
-fn path_at(table: &DeTable<'_>, span: &Range<usize>, path: &mut Vec<String>) {
-    let mut all = Vec::new();
-    flatten(table, &[], &mut all);
-    let best = all
-        .into_iter()
+/// The dotted path of the smallest key-and-value range among `all` (the
+/// document's [`flatten`]ed keys) that contains `span` (the deepest, on a
+/// tie); empty when none does.
+fn path_at(all: &[(Vec<String>, Range<usize>)], span: &Range<usize>) -> Vec<String> {
+    all.iter()
         .filter(|(_, r)| r.start <= span.start && span.end <= r.end.max(r.start + 1))
-        .min_by_key(|(p, r)| (r.end - r.start, usize::MAX - p.len()));
-    if let Some((p, _)) = best {
-        *path = p;
-    }
+        .min_by_key(|(p, r)| (r.end - r.start, usize::MAX - p.len()))
+        .map(|(p, _)| p.clone())
+        .unwrap_or_default()
 }
 
 /// The span of the value at dotted `key` (`a.b[0].c`), or (unless `exact`)
