@@ -7,6 +7,8 @@ use dobc_core::{
     require_finite, require_positive, to_f64,
 };
 
+use crate::last_state_channel::last_state_channel;
+
 /// The reduced-order linear extended state observer (ESO) on the last state
 /// xₙ of a companion-form chain, with Gao's bandwidth parameterisation
 /// (Z. Gao, *Scaling and bandwidth-parameterization based controller
@@ -122,15 +124,7 @@ impl<T: Scalar, const N: usize> DisturbanceObserver<T, N> for ExtendedStateObser
         u: T,
     ) -> Result<Vector2<T>, EvalError> {
         const { assert!(N > 0, "an observer of the last state needs a state") };
-        let (f_n, b, g) = terms.last_row();
-        if g == T::zero() {
-            return Err(EvalError::component(
-                "eso",
-                "g2_n = 0: the disturbance does not reach x_n",
-                t,
-                x,
-            ));
-        }
+        let (f_n, b, g) = last_state_channel("eso", terms, t, x)?;
         let innovation = x[N - 1] - z[0];
         Ok(Vector2::new(
             f_n + b * u + g * z[1] + self.beta1 * innovation,

@@ -37,6 +37,7 @@ mod eso;
 mod exosystem;
 mod exosystem_observer;
 mod gain;
+mod last_state_channel;
 mod ndo;
 mod none;
 pub mod pole_placement;

@@ -7,6 +7,8 @@ use dobc_core::{
     require_positive, to_f64,
 };
 
+use crate::last_state_channel::last_state_channel;
+
 /// A super-twisting (robust exact differentiator) estimator of the
 /// disturbance on the last state xₙ (A. Levant, *Robust exact
 /// differentiation via sliding mode technique*, Automatica 34(3), 1998;
@@ -106,15 +108,7 @@ impl<T: Scalar, const N: usize> DisturbanceObserver<T, N> for SuperTwistingObser
         u: T,
     ) -> Result<Vector2<T>, EvalError> {
         const { assert!(N > 0, "an observer of the last state needs a state") };
-        let (f_n, b, g) = terms.last_row();
-        if g == T::zero() {
-            return Err(EvalError::component(
-                "sto",
-                "g2_n = 0: the disturbance does not reach x_n",
-                t,
-                x,
-            ));
-        }
+        let (f_n, b, g) = last_state_channel("sto", terms, t, x)?;
         let e = z[0] - x[N - 1];
         let s = sign(e);
         Ok(Vector2::new(
