@@ -167,11 +167,19 @@ fn load_spec(name: Option<&str>, config: Option<&Path>, command: &str) -> Result
     }
 }
 
-/// Parses a whole number ≥ 1 (for counts), so that `-1` or `0` is refused
-/// naming the bound rather than as an unknown flag.
+/// Parses a whole number ≥ 1 (for counts), also written as a whole float
+/// (`4e9`), so that `-1` or `0` is refused naming the bound rather than as an
+/// unknown flag.
 fn count_at_least_one(s: &str) -> Result<u64, String> {
-    match s.trim().parse::<i128>() {
-        Ok(v) if v >= 1 && v <= u64::MAX as i128 => Ok(v as u64),
+    if let Ok(v) = s.trim().parse::<i128>() {
+        return if (1..=u64::MAX as i128).contains(&v) {
+            Ok(v as u64)
+        } else {
+            Err(format!("{v} must be a whole number >= 1"))
+        };
+    }
+    match s.trim().parse::<f64>() {
+        Ok(v) if v >= 1.0 && v.fract() == 0.0 && v <= u64::MAX as f64 => Ok(v as u64),
         Ok(v) => Err(format!("{v} must be a whole number >= 1")),
         Err(_) => Err(format!("`{s}` is not a whole number (>= 1 expected)")),
     }

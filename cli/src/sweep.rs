@@ -129,7 +129,7 @@ struct SweepRunArgs {
     #[arg(long, value_name = "METRIC", default_value = DEFAULT_RANK_BY)]
     rank_by: String,
     /// Refuse sweeps of more integration steps than this, all samples together.
-    #[arg(long, value_name = "N", default_value_t = DEFAULT_SWEEP_MAX_STEPS, allow_hyphen_values = true, value_parser = count_or_float)]
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_SWEEP_MAX_STEPS, allow_hyphen_values = true, value_parser = crate::count_at_least_one)]
     max_steps: u64,
     /// Exit 1 when fewer than this fraction of the samples complete (0 to 1).
     #[arg(long, value_name = "R", default_value_t = 0.0, allow_hyphen_values = true, value_parser = crate::number)]
@@ -160,18 +160,6 @@ fn parse_vary(s: &str) -> Result<VaryRange, String> {
 
 fn parse_shard(s: &str) -> Result<Shard, String> {
     s.parse()
-}
-
-/// A count >= 1, also written as a whole float (`4e9`).
-fn count_or_float(s: &str) -> Result<u64, String> {
-    if let Ok(v) = crate::count_at_least_one(s) {
-        return Ok(v);
-    }
-    match s.trim().parse::<f64>() {
-        Ok(v) if v >= 1.0 && v.fract() == 0.0 && v <= u64::MAX as f64 => Ok(v as u64),
-        Ok(v) => Err(format!("{v} must be a whole number >= 1")),
-        Err(_) => Err(format!("`{s}` is not a whole number (>= 1 expected)")),
-    }
 }
 
 fn check_rate(r: f64) -> Result<(), Failure> {

@@ -475,3 +475,33 @@ fn verify_checks_the_sampled_loop_and_makes_no_claim_with_noise() {
         .unwrap();
     assert_eq!(out.status.code(), Some(3), "{}", String::from_utf8_lossy(&out.stderr));
 }
+
+#[test]
+fn counts_take_whole_numbers_in_float_notation_and_refuse_the_rest() {
+    let dir = std::env::temp_dir().join(format!("dobc-counts-{}", std::process::id()));
+    let out = dir.to_str().unwrap();
+    for cmd in [&["run", "pendulum-sat"][..], &["reproduce"][..]] {
+        let mut args = cmd.to_vec();
+        args.extend(["--max-steps", "4e9", "--t-end", "0.01", "--out", out]);
+        let o = dobc().args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        // Accepted: the run completes (reproduce's paper checks fail on a
+        // 0.01 s horizon, exit 1; a refused flag would be exit 2).
+        let accepted = if cmd[0] == "run" { Some(0) } else { Some(1) };
+        assert_eq!(o.status.code(), accepted, "{args:?}: {err}");
+        assert!(!err.contains("--max-steps"), "{args:?}: {err}");
+        for (bad, says) in [
+            ("1.5", "1.5 must be a whole number >= 1"),
+            ("0", "0 must be a whole number >= 1"),
+            ("x", "`x` is not a whole number"),
+        ] {
+            let mut args = cmd.to_vec();
+            args.extend(["--max-steps", bad, "--out", out]);
+            let o = dobc().args(&args).output().unwrap();
+            assert_eq!(o.status.code(), Some(2), "{args:?}");
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert!(err.contains(says), "{args:?}: {err}");
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
