@@ -4,7 +4,7 @@ use crate::SmcGains;
 use dobc_core::nalgebra::SVector;
 use dobc_core::{
     ControlAction, Controller, ControllerInput, EvalError, ParameterError, ReferencePoint, Scalar, SlidingSurface,
-    SwitchingLaw, ToScalar, VectorFields,
+    SwitchingLaw, ToScalar, VectorFields, finite_at_least,
 };
 
 /// The disturbance-observer-based sliding-mode controller of eq. (14):
@@ -101,7 +101,7 @@ impl<S, W, T: Scalar> SmcController<S, W, T> {
             .surface
             .evaluate(input.t, input.x, input.reference, input.terms, surface_state)?;
         let b = k.input_gain;
-        if !b.is_finite() || b.abs() < self.gains.min_gain() {
+        if !finite_at_least(b.abs(), self.gains.min_gain()) {
             return Err(EvalError::lost_control_authority(
                 input.t,
                 input.x,

@@ -9,7 +9,7 @@ use alloc::{
 use dobc_core::nalgebra::{SVector, Vector1};
 use dobc_core::{
     ControlAction, Controller, ControllerInput, EvalError, ParameterError, ReferencePoint, Scalar, Sign,
-    SlidingSurface, SwitchingLaw, ToScalar, VectorFields, cast, lit, require_positive, to_f64,
+    SlidingSurface, SwitchingLaw, ToScalar, VectorFields, cast, finite_at_least, lit, require_positive, to_f64,
 };
 
 /// The gains of the super-twisting controller: k1, k2 > 0 and the
@@ -137,7 +137,7 @@ impl<T: Scalar, const N: usize, S: SlidingSurface<T, N>> Controller<T, N> for Su
             .surface
             .evaluate(input.t, input.x, input.reference, input.terms, &state.1)?;
         let b = k.input_gain;
-        if !b.is_finite() || b.abs() < self.gains.min_gain {
+        if !finite_at_least(b.abs(), self.gains.min_gain) {
             return Err(EvalError::lost_control_authority(
                 input.t,
                 input.x,

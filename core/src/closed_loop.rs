@@ -96,12 +96,17 @@ pub struct LoopOutput<T: Scalar, const N: usize> {
 /// Plant, observer, controller and reference wired as one continuous-time
 /// system. At every evaluation (every integrator stage):
 ///
-/// 1. the nominal terms f, g1, g2 at x;
+/// 1. what does not depend on u: the nominal terms f, g1, g2 at x, the
+///    reference x_d, ẋ_d, and the truth's d, Δf, Δu
+///    ([`TruePlant::exogenous`]);
 /// 2. the observer's estimate d̂, λ;
-/// 3. the reference x_d, ẋ_d;
-/// 4. the controller's u, σ and adaptive rates;
-/// 5. the true ẋ (nominal + Δf + g1 Δu + g2 d) and the observer's ż for the
+/// 3. the controller's u, σ and adaptive rates;
+/// 4. the true ẋ (nominal + Δf + g1 Δu + g2 d) and the observer's ż for the
 ///    commanded u.
+///
+/// Every check (λ > 0, control authority, a finite u and ẋ) is one or two
+/// comparisons on the hot path; the diagnosis of what failed runs only on
+/// the error path.
 ///
 /// The simulator owns the [`LoopState`]; this value never changes.
 ///
@@ -195,17 +200,18 @@ where
     fn rate(&self, t: T, s: &Self::State) -> Result<Rate<Self::State, Self::Output>, EvalError> {
         let x = &s.x;
         let terms = self.plant.nominal().terms(x);
-        // Non-finite model terms surface in u or ẋ; they are diagnosed only
-        // on that (cold) path, so the per-stage cost is three comparisons.
-        let named = |e: EvalError| {
-            if terms.is_finite() {
-                e
-            } else {
-                EvalError::non_finite_model("f, g1, g2", t, x)
-            }
-        };
-        let estimate = self.observer.estimate(t, x, &terms, &s.observer).map_err(named)?;
+        // Everything that does not depend on u first: the reference and the
+        // truth's d, Δf, Δu (their transcendental functions run together,
+        // ahead of the checks below).
         let reference = self.reference.at(t);
+        let exogenous = self.plant.exogenous(t, x);
+        // A component's error is passed on as it is, unless the model terms
+        // behind it are not finite. That is diagnosed on the cold path only,
+        // from copies: the hot path keeps the terms and x in registers.
+        let estimate = match self.observer.estimate(t, x, &terms, &s.observer) {
+            Ok(e) => e,
+            Err(e) => return Err(name_the_terms(e, terms.clone(), t, *x)),
+        };
         let input = ControllerInput {
             t,
             x,
@@ -213,27 +219,22 @@ where
             terms: &terms,
             estimate,
         };
-        let action = self.controller.control(&input, &s.controller).map_err(named)?;
-        let truth = self.plant.rate(t, x, &terms, action.u);
+        let action = match self.controller.control(&input, &s.controller) {
+            Ok(a) => a,
+            Err(e) => return Err(name_the_terms(e, terms.clone(), t, *x)),
+        };
+        let truth = self.plant.apply(&terms, &exogenous, action.u);
         // One test for all: a NaN or an infinity in u or any ẋᵢ makes their
         // sum non-finite (a sum of finite values that overflows is checked
         // term by term on the cold path and passes).
         let probe = truth.x_dot.iter().fold(action.u, |acc, v| acc + *v);
-        let each_finite = || action.u.is_finite() && truth.x_dot.iter().all(|v| v.is_finite());
-        if !probe.is_finite() && !each_finite() {
-            let what = if !terms.is_finite() {
-                "f, g1, g2"
-            } else if !action.u.is_finite() {
-                "u"
-            } else {
-                "true x_dot"
-            };
-            return Err(EvalError::non_finite_model(what, t, x));
+        if !probe.is_finite() {
+            non_finite_signal(terms.clone(), action.u, truth.x_dot, t, *x)?;
         }
-        let observer = self
-            .observer
-            .derivative(t, x, &terms, &s.observer, action.u)
-            .map_err(named)?;
+        let observer = match self.observer.derivative(t, x, &terms, &s.observer, action.u) {
+            Ok(z) => z,
+            Err(e) => return Err(name_the_terms(e, terms.clone(), t, *x)),
+        };
         Ok(Rate {
             derivative: LoopState {
                 x: truth.x_dot,
@@ -253,4 +254,46 @@ where
             },
         })
     }
+}
+
+/// `e`, or the non-finite model terms behind it when f, g1 or g2 is not
+/// finite (the cold path of [`ClosedLoop`]'s evaluation; its arguments are
+/// values, so that the hot path need not keep them in memory).
+#[cold]
+#[inline(never)]
+fn name_the_terms<T: Scalar, const N: usize, F: VectorFields<T, N>>(
+    e: EvalError,
+    terms: F,
+    t: T,
+    x: SVector<T, N>,
+) -> EvalError {
+    if terms.is_finite() {
+        e
+    } else {
+        EvalError::non_finite_model("f, g1, g2", t, &x)
+    }
+}
+
+/// Names what is not finite when the sum of u and ẋ is not: the model
+/// terms, u or the true ẋ, in that order. Passes when each is finite and
+/// only their sum overflowed.
+#[cold]
+#[inline(never)]
+fn non_finite_signal<T: Scalar, const N: usize, F: VectorFields<T, N>>(
+    terms: F,
+    u: T,
+    x_dot: SVector<T, N>,
+    t: T,
+    x: SVector<T, N>,
+) -> Result<(), EvalError> {
+    let what = if !terms.is_finite() {
+        "f, g1, g2"
+    } else if !u.is_finite() {
+        "u"
+    } else if !x_dot.iter().all(|v| v.is_finite()) {
+        "true x_dot"
+    } else {
+        return Ok(());
+    };
+    Err(EvalError::non_finite_model(what, t, &x))
 }

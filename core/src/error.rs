@@ -139,37 +139,30 @@ pub enum SimError {
     Record(#[from] std::io::Error),
 }
 
+// The constructors below take `x` by reference, as components hold it, and
+// copy it into a cold function taking it by value: the copy happens on the
+// error path only, so the state of an integrator stage never has to be kept
+// in memory for the error's sake (its address does not escape).
 impl EvalError {
     /// [`EvalError::LostControlAuthority`] at `(t, x)` (kept off the hot path).
-    #[cold]
-    #[inline(never)]
+    #[inline(always)]
     pub fn lost_control_authority<T: crate::Scalar, const N: usize>(
         t: T,
         x: &nalgebra::SVector<T, N>,
         gain: T,
         threshold: T,
     ) -> Self {
-        Self::LostControlAuthority {
-            t: crate::to_f64(t),
-            x: crate::vec_to_f64(x),
-            gain: crate::to_f64(gain),
-            threshold: crate::to_f64(threshold),
-        }
+        lost_control_authority(t, *x, gain, threshold)
     }
 
     /// [`EvalError::ObserverGainNotPositive`] at `(t, x)` (kept off the hot path).
-    #[cold]
-    #[inline(never)]
+    #[inline(always)]
     pub fn observer_gain_not_positive<T: crate::Scalar, const N: usize>(
         t: T,
         x: &nalgebra::SVector<T, N>,
         lambda: T,
     ) -> Self {
-        Self::ObserverGainNotPositive {
-            t: crate::to_f64(t),
-            x: crate::vec_to_f64(x),
-            lambda: crate::to_f64(lambda),
-        }
+        observer_gain_not_positive(t, *x, lambda)
     }
 
     /// [`EvalError::Component`]: `component` failed with `message` at
@@ -184,34 +177,83 @@ impl EvalError {
     ///     "my-eso: bandwidth makes the gain overflow at t = 0.5, x = [1.0, 0.0]"
     /// );
     /// ```
-    #[cold]
-    #[inline(never)]
+    #[inline(always)]
     pub fn component<T: crate::Scalar, const N: usize>(
         component: impl Into<String>,
         message: impl Into<String>,
         t: T,
         x: &nalgebra::SVector<T, N>,
     ) -> Self {
-        Self::Component {
-            component: component.into(),
-            message: message.into(),
-            t: crate::to_f64(t),
-            x: crate::vec_to_f64(x),
-        }
+        component_failed(component.into(), message.into(), t, *x)
     }
 
     /// [`EvalError::NonFiniteModel`] for term `what` at `(t, x)` (kept off the hot path).
-    #[cold]
-    #[inline(never)]
+    #[inline(always)]
     pub fn non_finite_model<T: crate::Scalar, const N: usize>(
         what: &'static str,
         t: T,
         x: &nalgebra::SVector<T, N>,
     ) -> Self {
-        Self::NonFiniteModel {
-            what,
-            t: crate::to_f64(t),
-            x: crate::vec_to_f64(x),
-        }
+        non_finite_model(what, t, *x)
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn lost_control_authority<T: crate::Scalar, const N: usize>(
+    t: T,
+    x: nalgebra::SVector<T, N>,
+    gain: T,
+    threshold: T,
+) -> EvalError {
+    EvalError::LostControlAuthority {
+        t: crate::to_f64(t),
+        x: crate::vec_to_f64(&x),
+        gain: crate::to_f64(gain),
+        threshold: crate::to_f64(threshold),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn observer_gain_not_positive<T: crate::Scalar, const N: usize>(
+    t: T,
+    x: nalgebra::SVector<T, N>,
+    lambda: T,
+) -> EvalError {
+    EvalError::ObserverGainNotPositive {
+        t: crate::to_f64(t),
+        x: crate::vec_to_f64(&x),
+        lambda: crate::to_f64(lambda),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn component_failed<T: crate::Scalar, const N: usize>(
+    component: String,
+    message: String,
+    t: T,
+    x: nalgebra::SVector<T, N>,
+) -> EvalError {
+    EvalError::Component {
+        component,
+        message,
+        t: crate::to_f64(t),
+        x: crate::vec_to_f64(&x),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn non_finite_model<T: crate::Scalar, const N: usize>(
+    what: &'static str,
+    t: T,
+    x: nalgebra::SVector<T, N>,
+) -> EvalError {
+    EvalError::NonFiniteModel {
+        what,
+        t: crate::to_f64(t),
+        x: crate::vec_to_f64(&x),
     }
 }

@@ -96,7 +96,7 @@ pub use plant::{AffineTerms, CompanionTerms, Plant, VectorFields};
 pub use reference::{ConstantReference, FnReference, Reference, ReferencePoint, SinusoidalReference};
 pub use rk4::{Rk4, rk4_step_with};
 pub use sampled_system::{Held, Sample, SampleOf, SampledState, SampledSystem};
-pub use scalar::{Scalar, dot, lit, to_f64, vec_to_f64};
+pub use scalar::{Scalar, dot, finite_at_least, finite_positive, lit, to_f64, vec_to_f64};
 #[cfg(feature = "std")]
 pub use simulate::{Discard, Recorder, simulate};
 pub use simulate::{Integrator, RunEnd, RunSettings};
@@ -109,7 +109,7 @@ pub use surface::{ConstantGradient, LinearSurface, SlidingDynamics, SlidingSurfa
 pub use switching::{Saturation, Sign, Switching, SwitchingLaw};
 pub use system::{Rate, System};
 pub use truth::{
-    Disturbance, InputUncertainty, ModelError, NoInputUncertainty, NoModelError, TruePlant, TrueRate, Truth,
+    Disturbance, Exogenous, InputUncertainty, ModelError, NoInputUncertainty, NoModelError, TruePlant, TrueRate, Truth,
 };
 
 pub use nalgebra;

@@ -132,6 +132,7 @@ impl<T: Scalar, const N: usize> VectorFields<T, N> for AffineTerms<T, N> {
             self.g2.dot(v) / norm_sq
         }
     }
+    #[inline]
     fn is_finite(&self) -> bool {
         self.f
             .iter()
@@ -238,6 +239,7 @@ impl<T: Scalar, const N: usize> VectorFields<T, N> for CompanionTerms<T, N> {
             self.g * v[N - 1] / (self.g * self.g)
         }
     }
+    #[inline]
     fn is_finite(&self) -> bool {
         self.x.iter().all(|v| v.is_finite()) && self.f_n.is_finite() && self.b.is_finite() && self.g.is_finite()
     }

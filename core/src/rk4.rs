@@ -39,6 +39,7 @@ impl Rk4 {
 
     /// One step of size `h` from `(t, y)` whose first stage `k1 = F(t, y)`
     /// the caller has already evaluated (to record its signals).
+    #[inline(always)]
     pub fn step_from<T: Scalar, S: System<T>>(
         &self,
         system: &S,

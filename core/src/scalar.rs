@@ -49,3 +49,24 @@ pub fn dot<T: Scalar, const N: usize>(a: &nalgebra::SVector<T, N>, b: &nalgebra:
     }
     acc
 }
+
+/// True when `v` is finite and `v >= lo`, in two comparisons (a NaN fails
+/// both): the per-stage form of `v.is_finite() && v >= lo`, which compilers
+/// tend to lower to a longer sequence of integer tests on the bits.
+#[inline(always)]
+pub fn finite_at_least<T: Scalar>(v: T, lo: T) -> bool {
+    match T::max_value() {
+        Some(max) => v >= lo && v <= max,
+        None => v.is_finite() && v >= lo,
+    }
+}
+
+/// True when `v` is finite and `v > 0`, in two comparisons (a NaN fails
+/// both); see [`finite_at_least`].
+#[inline(always)]
+pub fn finite_positive<T: Scalar>(v: T) -> bool {
+    match T::max_value() {
+        Some(max) => v > T::zero() && v <= max,
+        None => v.is_finite() && v > T::zero(),
+    }
+}

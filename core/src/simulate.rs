@@ -154,42 +154,89 @@ pub struct RunEnd<T, S, O> {
     pub rows: usize,
 }
 
-/// Row bookkeeping shared by the fixed-step and adaptive drivers: every K-th
-/// step is recorded; the most recent unrecorded row is kept so that the last
-/// one can always be written, also when a run ends in an error.
+/// Row bookkeeping shared by the drivers: every K-th step is recorded (a
+/// countdown, not a division per step). The time and state of the most
+/// recent unrecorded step are kept, not its signals: when a run ends in an
+/// error, that step's row is evaluated again (the systems are pure, so the
+/// signals are the same) and written, so the record always ends at the last
+/// state the run could evaluate. `P` is what else a driver needs to evaluate
+/// a row again (the sampled loop's sample period; nothing for the others).
 #[cfg(feature = "std")]
-pub(crate) struct Rows<'r, T, S, O, R: Recorder<T, S, O>> {
-    pub(crate) recorder: &'r mut R,
-    pub(crate) every: usize,
-    pub(crate) rows: usize,
-    pub(crate) pending: Option<(T, S, O)>,
+pub(crate) struct Rows<'r, T, S, R, P = ()> {
+    recorder: &'r mut R,
+    every: usize,
+    /// Steps to skip before the next recorded one (0: the next is due).
+    until_due: usize,
+    rows: usize,
+    unrecorded: Option<(T, S, P)>,
 }
 
 #[cfg(feature = "std")]
-impl<T: Copy, S: Clone, O: Clone, R: Recorder<T, S, O>> Rows<'_, T, S, O, R> {
-    pub(crate) fn push(&mut self, step: usize, t: T, state: &S, output: &O) -> std::io::Result<()> {
+impl<'r, T: Copy, S: Clone, R, P> Rows<'r, T, S, R, P> {
+    /// Rows for `recorder`, recording every `every`-th step from the first.
+    pub(crate) fn new(recorder: &'r mut R, every: usize) -> Self {
+        Self {
+            recorder,
+            every,
+            until_due: 0,
+            rows: 0,
+            unrecorded: None,
+        }
+    }
+
+    /// Rows written so far.
+    pub(crate) fn count(&self) -> usize {
+        self.rows
+    }
+
+    /// Hands one evaluated step to the recorder: `observe` always, `record`
+    /// when the step is due (otherwise `again` is kept with its time and
+    /// state, for [`Rows::fail`]).
+    #[inline]
+    pub(crate) fn push<O>(&mut self, t: T, state: &S, output: &O, again: P) -> std::io::Result<()>
+    where
+        R: Recorder<T, S, O>,
+    {
         self.recorder.observe(t, state, output);
-        if step % self.every == 0 {
-            self.pending = None;
+        if self.until_due == 0 {
+            self.until_due = self.every - 1;
+            self.unrecorded = None;
             self.rows += 1;
             self.recorder.record(t, state, output)
         } else {
-            self.pending = Some((t, state.clone(), output.clone()));
+            self.until_due -= 1;
+            self.unrecorded = Some((t, state.clone(), again));
             Ok(())
         }
     }
 
-    pub(crate) fn flush(&mut self) -> std::io::Result<()> {
-        if let Some((t, s, o)) = self.pending.take() {
-            self.rows += 1;
-            self.recorder.record(t, &s, &o)?;
-        }
-        Ok(())
+    /// Writes the last row of a completed run, due or not.
+    pub(crate) fn finish<O>(&mut self, t: T, state: &S, output: &O) -> std::io::Result<()>
+    where
+        R: Recorder<T, S, O>,
+    {
+        self.unrecorded = None;
+        self.recorder.observe(t, state, output);
+        self.rows += 1;
+        self.recorder.record(t, state, output)
     }
 
-    /// Ends a failed run: writes the last evaluated row, then returns `err`.
-    pub(crate) fn fail<V>(&mut self, err: SimError) -> Result<V, SimError> {
-        self.flush()?;
+    /// Ends a failed run: writes the row of the last evaluated step if it was
+    /// not recorded (its signals from `output_at`), then returns `err`.
+    pub(crate) fn fail<O, V>(
+        &mut self,
+        err: SimError,
+        output_at: impl FnOnce(T, &S, P) -> Option<O>,
+    ) -> Result<V, SimError>
+    where
+        R: Recorder<T, S, O>,
+    {
+        if let Some((t, s, again)) = self.unrecorded.take() {
+            if let Some(o) = output_at(t, &s, again) {
+                self.rows += 1;
+                self.recorder.record(t, &s, &o)?;
+            }
+        }
         Err(err)
     }
 }
@@ -217,12 +264,7 @@ where
     R: Recorder<T, S::State, S::Output>,
 {
     settings.validate()?;
-    let mut rows = Rows {
-        recorder,
-        every: settings.record_every,
-        rows: 0,
-        pending: None,
-    };
+    let mut rows = Rows::new(recorder, settings.record_every);
     let (t, y, steps, evaluations) = match settings.integrator {
         Integrator::Rk4 { h } => run_rk4(system, y0, settings, h, &mut rows)?,
         Integrator::DormandPrince45(dp) => run_adaptive(system, y0, settings, dp.stepper::<S>(), &mut rows)?,
@@ -230,21 +272,24 @@ where
     };
     match system.rate(t, &y) {
         Ok(last) => {
-            rows.pending = None;
-            rows.recorder.observe(t, &y, &last.output);
-            rows.rows += 1;
-            rows.recorder.record(t, &y, &last.output)?;
+            rows.finish(t, &y, &last.output)?;
             Ok(RunEnd {
                 t,
                 state: y,
                 output: last.output,
                 steps,
                 evaluations: evaluations + 1,
-                rows: rows.rows,
+                rows: rows.count(),
             })
         }
-        Err(e) => rows.fail(e.into()),
+        Err(e) => rows.fail(e.into(), output_of(system)),
     }
+}
+
+/// The signals of `system` at a step evaluated before (for [`Rows::fail`]).
+#[cfg(feature = "std")]
+fn output_of<T: Scalar, S: System<T>>(system: &S) -> impl FnOnce(T, &S::State, ()) -> Option<S::Output> + '_ {
+    move |t, y, ()| system.rate(t, y).ok().map(|r| r.output)
 }
 
 /// Where a driver stopped: time, state, accepted steps, evaluations.
@@ -257,7 +302,7 @@ fn run_rk4<T, S, R>(
     y0: S::State,
     settings: &RunSettings<T>,
     h: T,
-    rows: &mut Rows<'_, T, S::State, S::Output, R>,
+    rows: &mut Rows<'_, T, S::State, R>,
 ) -> Result<Driven<T, S::State>, SimError>
 where
     T: Scalar,
@@ -286,22 +331,16 @@ where
         let t = time(n);
         let first = match system.rate(t, &y) {
             Ok(r) => r,
-            Err(e) => return rows.fail(e.into()),
+            Err(e) => return rows.fail(e.into(), output_of(system)),
         };
-        rows.push(n, t, &y, &first.output)?;
+        rows.push(t, &y, &first.output, ())?;
         let t_next = time(n + 1);
         let next = match Rk4.step_from(system, t, &y, &first.derivative, t_next - t) {
             Ok(next) => next,
-            Err(e) => {
-                // Write the row just evaluated even when K skips it.
-                if rows.pending.is_none() && n % rows.every != 0 {
-                    rows.pending = Some((t, y.clone(), first.output));
-                }
-                return rows.fail(e.into());
-            }
+            Err(e) => return rows.fail(e.into(), output_of(system)),
         };
         if !next.is_finite() {
-            return rows.fail(SimError::NonFiniteState { t: to_f64(t_next) });
+            return rows.fail(SimError::NonFiniteState { t: to_f64(t_next) }, output_of(system));
         }
         y = next;
     }
@@ -314,7 +353,7 @@ fn run_adaptive<T, S, R, A>(
     y0: S::State,
     settings: &RunSettings<T>,
     mut stepper: A,
-    rows: &mut Rows<'_, T, S::State, S::Output, R>,
+    rows: &mut Rows<'_, T, S::State, R>,
 ) -> Result<Driven<T, S::State>, SimError>
 where
     T: Scalar,
@@ -328,19 +367,20 @@ where
     let mut n = 0;
     while t < settings.t_end {
         if n >= RunSettings::<T>::MAX_STEPS {
-            return rows.fail(SimError::Parameter(ParameterError::new(
+            let err = SimError::Parameter(ParameterError::new(
                 "steps",
                 n as f64,
                 format!("<= RunSettings::MAX_STEPS = {}", RunSettings::<T>::MAX_STEPS),
-            )));
+            ));
+            return rows.fail(err, output_of(system));
         }
         let step = match stepper.advance(system, t, &y, settings.t_end) {
             Ok(s) => s,
-            Err(e) => return rows.fail(e),
+            Err(e) => return rows.fail(e, output_of(system)),
         };
-        rows.push(n, t, &y, &step.output_at_start)?;
+        rows.push(t, &y, &step.output_at_start, ())?;
         if !step.state.is_finite() {
-            return rows.fail(SimError::NonFiniteState { t: to_f64(step.t) });
+            return rows.fail(SimError::NonFiniteState { t: to_f64(step.t) }, output_of(system));
         }
         t = step.t;
         y = step.state;

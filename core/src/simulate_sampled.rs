@@ -118,11 +118,13 @@ where
 {
     settings.validate()?;
     let run = &settings.run;
-    let mut rows = Rows {
-        recorder,
-        every: run.record_every,
-        rows: 0,
-        pending: None,
+    let mut rows = Rows::new(recorder, run.record_every);
+    // The signals of a sample evaluated before (for a failed run's last row).
+    let output_at = |t: T, state: &SampledStateOf<T, S>, period: T| {
+        system
+            .sample(t, period, &state.continuous, &state.discrete)
+            .ok()
+            .map(|s| s.output)
     };
     let n_samples = settings.samples();
     let time = |k: usize| {
@@ -138,10 +140,10 @@ where
         let (t, t_next) = (time(k), time(k + 1));
         let sample = match system.sample(t, t_next - t, &state.continuous, &state.discrete) {
             Ok(s) => s,
-            Err(e) => return rows.fail(e.into()),
+            Err(e) => return rows.fail(e.into(), output_at),
         };
         evaluations += 1;
-        rows.push(k, t, &state, &sample.output)?;
+        rows.push(t, &state, &sample.output, t_next - t)?;
         let held = Held {
             system,
             hold: &sample.hold,
@@ -153,25 +155,20 @@ where
         };
         let (x, n, e) = match advanced {
             Ok(a) => a,
-            Err(e) => {
-                // Write the sample just evaluated even when K skips it.
-                if rows.pending.is_none() && k % rows.every != 0 {
-                    rows.pending = Some((t, state.clone(), sample.output));
-                }
-                return rows.fail(e);
-            }
+            Err(e) => return rows.fail(e, output_at),
         };
         steps += n;
         evaluations += e;
         if steps > RunSettings::<T>::MAX_STEPS {
-            return rows.fail(SimError::Parameter(ParameterError::new(
+            let err = SimError::Parameter(ParameterError::new(
                 "steps",
                 steps as f64,
                 alloc::format!("<= RunSettings::MAX_STEPS = {}", RunSettings::<T>::MAX_STEPS),
-            )));
+            ));
+            return rows.fail(err, output_at);
         }
         if !x.is_finite() {
-            return rows.fail(SimError::NonFiniteState { t: to_f64(t_next) });
+            return rows.fail(SimError::NonFiniteState { t: to_f64(t_next) }, output_at);
         }
         state = SampledState {
             continuous: x,
@@ -182,20 +179,17 @@ where
     let t = run.t_end;
     match system.sample(t, settings.period, &state.continuous, &state.discrete) {
         Ok(last) => {
-            rows.pending = None;
-            rows.recorder.observe(t, &state, &last.output);
-            rows.rows += 1;
-            rows.recorder.record(t, &state, &last.output)?;
+            rows.finish(t, &state, &last.output)?;
             Ok(RunEnd {
                 t,
                 state,
                 output: last.output,
                 steps,
                 evaluations: evaluations + 1,
-                rows: rows.rows,
+                rows: rows.count(),
             })
         }
-        Err(e) => rows.fail(e.into()),
+        Err(e) => rows.fail(e.into(), output_at),
     }
 }
 

@@ -79,7 +79,11 @@ impl<T: Scalar, const R: usize, const C: usize> OdeState<T> for SMatrix<T, R, C>
 
     #[inline]
     fn is_finite(&self) -> bool {
-        self.iter().all(|v| v.is_finite())
+        // A NaN or an infinity makes the sum non-finite: one test per step
+        // on the hot path, the components one by one only when the sum
+        // overflowed or something is not finite.
+        let sum = self.iter().fold(T::zero(), |acc, v| acc + *v);
+        sum.is_finite() || self.iter().all(|v| v.is_finite())
     }
 
     #[inline]

@@ -88,7 +88,28 @@ pub struct TrueRate<T: Scalar, const N: usize> {
     pub lumped: T,
 }
 
+/// What the truth adds at one (t, x), before any input is applied: the
+/// disturbance d(t, x), the modelling error Δf(x) and the input uncertainty
+/// Δu(x, t) of eq. (20).
+///
+/// The closed loop evaluates it first, together with the other signals that
+/// do not depend on u (the nominal terms, the reference), and applies u
+/// afterwards ([`TruePlant::apply`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Exogenous<T: Scalar, const N: usize> {
+    /// d(t, x).
+    pub disturbance: T,
+    /// Δf(x) (zero when the truth has none).
+    pub model_error: SVector<T, N>,
+    /// Δu(x, t) (zero when the truth has none).
+    pub input_uncertainty: T,
+}
+
 /// A simulated true plant: its nominal model and what it adds to it.
+///
+/// The true ẋ is evaluated in two parts: what does not depend on the input
+/// ([`TruePlant::exogenous`]), then the input applied to it
+/// ([`TruePlant::apply`]); [`TruePlant::rate`] does both.
 pub trait TruePlant<T: Scalar, const N: usize> {
     /// The nominal model the controller and observer are given.
     type Nominal: Plant<T, N>;
@@ -96,8 +117,23 @@ pub trait TruePlant<T: Scalar, const N: usize> {
     /// The nominal model.
     fn nominal(&self) -> &Self::Nominal;
 
+    /// d, Δf and Δu at (t, x).
+    fn exogenous(&self, t: T, x: &SVector<T, N>) -> Exogenous<T, N>;
+
+    /// The true ẋ for input `u`, given the nominal terms and the exogenous
+    /// part already evaluated at the same (t, x).
+    fn apply(
+        &self,
+        nominal: &<Self::Nominal as Plant<T, N>>::Terms,
+        exogenous: &Exogenous<T, N>,
+        u: T,
+    ) -> TrueRate<T, N>;
+
     /// The true ẋ, given the nominal terms already evaluated at `x`.
-    fn rate(&self, t: T, x: &SVector<T, N>, nominal: &<Self::Nominal as Plant<T, N>>::Terms, u: T) -> TrueRate<T, N>;
+    #[inline(always)]
+    fn rate(&self, t: T, x: &SVector<T, N>, nominal: &<Self::Nominal as Plant<T, N>>::Terms, u: T) -> TrueRate<T, N> {
+        self.apply(nominal, &self.exogenous(t, x), u)
+    }
 }
 
 /// The truth built from composable pieces: nominal model `P`, modelling
@@ -166,19 +202,45 @@ where
     }
 
     #[inline(always)]
-    fn rate(&self, t: T, x: &SVector<T, N>, nominal: &P::Terms, u: T) -> TrueRate<T, N> {
-        let d = self.disturbance.value(t, x);
+    fn exogenous(&self, t: T, x: &SVector<T, N>) -> Exogenous<T, N> {
+        Exogenous {
+            disturbance: self.disturbance.value(t, x),
+            model_error: if self.model_error.is_zero() {
+                SVector::zeros()
+            } else {
+                self.model_error.value(x)
+            },
+            input_uncertainty: if self.input_uncertainty.is_zero() {
+                T::zero()
+            } else {
+                self.input_uncertainty.value(t, x)
+            },
+        }
+    }
+
+    #[inline(always)]
+    fn apply(&self, nominal: &P::Terms, exogenous: &Exogenous<T, N>, u: T) -> TrueRate<T, N> {
+        let d = exogenous.disturbance;
         // Absent parts add nothing, not zeros (same values, fewer operations).
+        if self.input_uncertainty.is_zero() && self.model_error.is_zero() {
+            return TrueRate {
+                x_dot: nominal.field(u, d),
+                disturbance: d,
+                model_error: SVector::zeros(),
+                input_term: SVector::zeros(),
+                lumped: d,
+            };
+        }
         let (du, u_total) = if self.input_uncertainty.is_zero() {
             (T::zero(), u)
         } else {
-            let du = self.input_uncertainty.value(t, x);
+            let du = exogenous.input_uncertainty;
             (du, u + du)
         };
         let (model_error, x_dot) = if self.model_error.is_zero() {
             (SVector::zeros(), nominal.field(u_total, d))
         } else {
-            let df = self.model_error.value(x);
+            let df = exogenous.model_error;
             (df, nominal.field_with(&df, u_total, d))
         };
         let input_term = nominal.g1() * du;

@@ -217,3 +217,60 @@ fn record_every_keeps_the_last_row() {
         assert!((a - b).abs() < 1e-15);
     }
 }
+
+/// ẏ = y cos t with the signal 2y, failing at the stage times in `fails`.
+struct FailingExpSin {
+    fails: (f64, f64),
+}
+
+impl System<f64> for FailingExpSin {
+    type State = Vector1<f64>;
+    type Output = f64;
+    fn rate(&self, t: f64, y: &Vector1<f64>) -> Result<Rate<Vector1<f64>, f64>, EvalError> {
+        if t > self.fails.0 && t < self.fails.1 {
+            return Err(EvalError::component("test", "refuses this time", t, y));
+        }
+        Ok(Rate {
+            derivative: y * t.cos(),
+            output: 2.0 * y[0],
+        })
+    }
+}
+
+/// The rows (t, y, signal) of a run over [0, 1] with h = 0.1, and its end.
+fn rows_of(system: &FailingExpSin, every: usize) -> (Vec<(f64, f64, f64)>, bool) {
+    let mut settings = RunSettings::rk4(1.0, 0.1).unwrap();
+    settings.record_every = every;
+    let mut rows = Vec::new();
+    let end = simulate(
+        system,
+        Vector1::new(1.0),
+        &settings,
+        &mut |t: f64, y: &Vector1<f64>, s: &f64| {
+            rows.push((t, y[0], *s));
+            Ok(())
+        },
+    );
+    (rows, end.is_ok())
+}
+
+#[test]
+fn a_failed_run_ends_its_record_at_the_last_evaluated_step_whatever_the_interval() {
+    let full = rows_of(&FailingExpSin { fails: (2.0, 3.0) }, 1).0;
+    // Step 7's first stage (t = 0.7) fails, and step 6's second stage
+    // (t = 0.65): either way the last evaluated step is step 6 (t = 0.6).
+    for fails in [(0.69, 0.71), (0.64, 0.66)] {
+        let system = FailingExpSin { fails };
+        let (rows, ok) = rows_of(&system, 4);
+        assert!(!ok, "{fails:?} should fail");
+        // Steps 0 and 4 are due; step 6 is not, and is written at the end
+        // with the signals it had (evaluated again from its state).
+        let times: Vec<f64> = rows.iter().map(|r| r.0).collect();
+        assert_eq!(times.len(), 3, "{fails:?}: {times:?}");
+        assert_eq!(rows[2], full[6], "{fails:?}");
+        assert_eq!(rows[..2], [full[0], full[4]], "{fails:?}");
+        // When the failing step's row was due itself, nothing is repeated.
+        let (rows, _) = rows_of(&system, 2);
+        assert_eq!(rows, [full[0], full[2], full[4], full[6]], "{fails:?}");
+    }
+}

@@ -6,8 +6,8 @@ use crate::pole_placement::{characteristic_polynomial, place_observer_poles};
 use alloc::{format, vec};
 use dobc_core::nalgebra::{SMatrix, SVector};
 use dobc_core::{
-    DisturbanceObserver, Estimate, EvalError, ParameterError, Scalar, ToScalar, VectorFields, cast_matrix, lit,
-    require_finite, to_f64,
+    DisturbanceObserver, Estimate, EvalError, ParameterError, Scalar, ToScalar, VectorFields, cast_matrix,
+    finite_positive, lit, require_finite, to_f64,
 };
 
 /// The disturbance observer for an exosystem-generated disturbance
@@ -168,7 +168,7 @@ impl<T: Scalar, const N: usize, const M: usize> DisturbanceObserver<T, N> for Ex
         if M == 1 {
             // m = 1 is the NDO with λ = g L₁ (eq. 13).
             let lambda = terms.last_row().2 * self.l[0];
-            if !lambda.is_finite() || lambda <= T::zero() {
+            if !finite_positive(lambda) {
                 return Err(EvalError::observer_gain_not_positive(t, x, lambda));
             }
             return Ok(Some(Estimate::with_error_gain(d_hat, lambda)));

@@ -2,7 +2,9 @@
 
 use crate::ObserverGain;
 use dobc_core::nalgebra::{SVector, Vector1};
-use dobc_core::{DisturbanceObserver, Estimate, EvalError, ParameterError, Scalar, ToScalar, VectorFields};
+use dobc_core::{
+    DisturbanceObserver, Estimate, EvalError, ParameterError, Scalar, ToScalar, VectorFields, finite_positive,
+};
 
 /// The NDO of Chen & Chen (2010), Section 3:
 ///
@@ -53,7 +55,7 @@ impl<T: Scalar, const N: usize, G: ObserverGain<T, N>> DisturbanceObserver<T, N>
         z: &Vector1<T>,
     ) -> Result<Option<Estimate<T>>, EvalError> {
         let lambda = self.gain.lambda(x, terms);
-        if !lambda.is_finite() || lambda <= T::zero() {
+        if !finite_positive(lambda) {
             return Err(EvalError::observer_gain_not_positive(t, x, lambda));
         }
         Ok(Some(Estimate::with_error_gain(z[0] + self.gain.p(x), lambda)))
@@ -95,7 +97,7 @@ impl<T: Scalar, const N: usize, G: ObserverGain<T, N>> DisturbanceObserver<T, N>
         u: T,
     ) -> Result<Vector1<T>, EvalError> {
         let lambda = self.gain.lambda(x, terms);
-        if !lambda.is_finite() || lambda <= T::zero() {
+        if !finite_positive(lambda) {
             return Err(EvalError::observer_gain_not_positive(t, x, lambda));
         }
         let q = self.gain.project(x, terms, u, self.gain.p(x));
