@@ -7,7 +7,10 @@
 //! ```
 //!
 //! VARIANT is one of the names printed without an argument. Each runs 3 s of
-//! its loop (3000 RK4 steps); compare the `Collected` totals.
+//! its loop (3000 RK4 steps); compare the `Collected` totals, less the
+//! binary's start-up (the total with no argument). `--time [REPS]` times
+//! every variant instead, interleaved, and prints each one's minimum and
+//! median.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a tool that cannot build should fail loudly
 
 #[path = "loops/fused.rs"]
