@@ -177,7 +177,9 @@ impl<'r, T: Copy, S: Clone, R, P> Rows<'r, T, S, R, P> {
     pub(crate) fn new(recorder: &'r mut R, every: usize) -> Self {
         Self {
             recorder,
-            every,
+            // The settings' `validate` refuses 0; 1 keeps the countdown
+            // defined whatever a caller passes.
+            every: every.max(1),
             until_due: 0,
             rows: 0,
             unrecorded: None,
@@ -248,7 +250,9 @@ impl<'r, T: Copy, S: Clone, R, P> Rows<'r, T, S, R, P> {
 /// ([method §8](crate::method#8-the-run-record-csv-contract)) at no extra cost. With RK4 the times are `t0 + n·h` (not an
 /// accumulated sum), and the last step ends exactly at `t_end`. A run that
 /// fails writes its record up to the last state it could evaluate, then
-/// returns the error.
+/// returns the error. When `record_every` skipped that state's row, its
+/// signals are evaluated again from the state (a [`System`] is a function
+/// of (t, state) alone), not kept from every step.
 ///
 /// Needs the `std` feature (the [`Recorder`] writes through `std::io`).
 #[cfg(feature = "std")]

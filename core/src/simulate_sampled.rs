@@ -101,7 +101,8 @@ pub type SampledRunEnd<T, S> = RunEnd<T, SampledStateOf<T, S>, <S as SampledSyst
 /// [`RunEnd::steps`] counts the integration steps of the continuous part,
 /// [`RunEnd::evaluations`] its rate evaluations plus one per sample. A run
 /// that fails writes its record up to the last sample it could evaluate,
-/// then returns the error.
+/// then returns the error (a sample skipped by `record_every` is
+/// evaluated again from its state to write it).
 ///
 /// Needs the `std` feature (the [`Recorder`] writes through `std::io`).
 #[cfg(feature = "std")]
