@@ -37,6 +37,24 @@ impl<G> Ndo<G> {
     pub fn gain(&self) -> &G {
         &self.gain
     }
+
+    /// λ(x) = l(x) g2(x) (eq. 13), refused unless finite and > 0.
+    #[inline]
+    fn error_gain<T: Scalar, const N: usize, F: VectorFields<T, N>>(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        terms: &F,
+    ) -> Result<T, EvalError>
+    where
+        G: ObserverGain<T, N>,
+    {
+        let lambda = self.gain.lambda(x, terms);
+        if !finite_positive(lambda) {
+            return Err(EvalError::observer_gain_not_positive(t, x, lambda));
+        }
+        Ok(lambda)
+    }
 }
 
 impl<T: Scalar, const N: usize, G: ObserverGain<T, N>> DisturbanceObserver<T, N> for Ndo<G> {
@@ -54,10 +72,7 @@ impl<T: Scalar, const N: usize, G: ObserverGain<T, N>> DisturbanceObserver<T, N>
         terms: &F,
         z: &Vector1<T>,
     ) -> Result<Option<Estimate<T>>, EvalError> {
-        let lambda = self.gain.lambda(x, terms);
-        if !finite_positive(lambda) {
-            return Err(EvalError::observer_gain_not_positive(t, x, lambda));
-        }
+        let lambda = self.error_gain(t, x, terms)?;
         Ok(Some(Estimate::with_error_gain(z[0] + self.gain.p(x), lambda)))
     }
 
@@ -96,10 +111,7 @@ impl<T: Scalar, const N: usize, G: ObserverGain<T, N>> DisturbanceObserver<T, N>
         z: &Vector1<T>,
         u: T,
     ) -> Result<Vector1<T>, EvalError> {
-        let lambda = self.gain.lambda(x, terms);
-        if !finite_positive(lambda) {
-            return Err(EvalError::observer_gain_not_positive(t, x, lambda));
-        }
+        let lambda = self.error_gain(t, x, terms)?;
         let q = self.gain.project(x, terms, u, self.gain.p(x));
         let phi = -(-lambda * period).exp_m1();
         Ok(Vector1::new(z[0] - phi * (z[0] + q / lambda)))
