@@ -11,11 +11,11 @@ use crate::exit::Failure;
 use crate::limits::{DEFAULT_MAX_STEPS_VERIFY, check_steps};
 use crate::outln;
 use crate::output::Out;
-use dobc_scenarios::ControllerSpec;
 use dobc_scenarios::verify::{
     RunCheck, VerifyError, VerifyOptions, VerifyReport, verify_adaptive_scenario, verify_scenario,
     verify_super_twisting_scenario,
 };
+use dobc_scenarios::{ControllerSpec, ScenarioSpec};
 use dobc_validation::{Failure as SearchFailure, SampledTrajectoryReport, SearchFailed, TrajectoryReport};
 use std::path::PathBuf;
 
@@ -120,9 +120,10 @@ pub fn main(args: &VerifyArgs, out: &mut Out) -> Result<(), Failure> {
     };
     let holds = if matches!(spec.controller, ControllerSpec::Sta { .. }) {
         // Moreno & Osorio's quadratic V, with the run's perturbation bound.
-        let report = verify_super_twisting_scenario(&spec, &options).map_err(verify_error)?;
-        out.text(format_args!("{report}"));
-        report.holds()
+        match spec.plant.state_size() {
+            3 => super_twisting::<3>(&spec, &options, out)?,
+            _ => super_twisting::<2>(&spec, &options, out)?,
+        }
     } else if matches!(spec.controller, ControllerSpec::Adaptive { .. }) {
         // --kappa/--eta rebuild eq. (14) outside Theorem 1; Theorem 2's
         // design has a claim, so a flag that cannot apply to it is a usage
@@ -139,11 +140,31 @@ pub fn main(args: &VerifyArgs, out: &mut Out) -> Result<(), Failure> {
         out.text(format_args!("{report}"));
         report.holds()
     } else {
-        let report = verify_scenario(&spec, &options).map_err(verify_error)?;
-        print_report(out, &report);
-        report.holds()
+        match spec.plant.state_size() {
+            3 => theorem1::<3>(&spec, &options, out)?,
+            _ => theorem1::<2>(&spec, &options, out)?,
+        }
     };
     verdict(out, holds)
+}
+
+/// Theorem 1 at the plant's state size `NS` (a size the runner does not
+/// build is the library's [`VerifyError::StateSize`], a usage error).
+fn theorem1<const NS: usize>(spec: &ScenarioSpec, options: &VerifyOptions, out: &mut Out) -> Result<bool, Failure> {
+    let report = verify_scenario::<NS>(spec, options).map_err(verify_error)?;
+    print_report(out, &report);
+    Ok(report.holds())
+}
+
+/// The super-twisting claim at the plant's state size `NS`.
+fn super_twisting<const NS: usize>(
+    spec: &ScenarioSpec,
+    options: &VerifyOptions,
+    out: &mut Out,
+) -> Result<bool, Failure> {
+    let report = verify_super_twisting_scenario::<NS>(spec, options).map_err(verify_error)?;
+    out.text(format_args!("{report}"));
+    Ok(report.holds())
 }
 
 fn verdict(out: &mut Out, holds: bool) -> Result<(), Failure> {
@@ -156,7 +177,7 @@ fn verdict(out: &mut Out, holds: bool) -> Result<(), Failure> {
     }
 }
 
-fn print_report(out: &mut Out, r: &VerifyReport) {
+fn print_report<const NS: usize>(out: &mut Out, r: &VerifyReport<NS>) {
     outln!(out, "scenario: {}", r.name);
     outln!(out, "claim:    {}", r.claim);
     outln!(out, "design:   {}", r.design);
@@ -167,7 +188,7 @@ fn print_report(out: &mut Out, r: &VerifyReport) {
     print_search(out, r);
 }
 
-fn print_sampled(out: &mut Out, t: &SampledTrajectoryReport<2>) {
+fn print_sampled<const NS: usize>(out: &mut Out, t: &SampledTrajectoryReport<NS>) {
     outln!(
         out,
         "run:      sampled-data loop, {} samples of Ts = {} s, V {:.6e} -> {:.6e}",
@@ -237,7 +258,7 @@ fn print_sampled(out: &mut Out, t: &SampledTrajectoryReport<2>) {
     }
 }
 
-fn print_continuous(out: &mut Out, t: &TrajectoryReport<2>) {
+fn print_continuous<const NS: usize>(out: &mut Out, t: &TrajectoryReport<NS>) {
     outln!(
         out,
         "run:      {} RK4 steps, V {:.6e} -> {:.6e}",
@@ -286,7 +307,7 @@ fn print_continuous(out: &mut Out, t: &TrajectoryReport<2>) {
     }
 }
 
-fn print_search(out: &mut Out, r: &VerifyReport) {
+fn print_search<const NS: usize>(out: &mut Out, r: &VerifyReport<NS>) {
     let g = &r.region;
     outln!(
         out,

@@ -13,12 +13,13 @@ use dobc_plants::{
     SineOfStateProduct, Sinusoid,
 };
 
-/// The built-in plants and the spec-level pieces all have two states.
+/// The state size of the paper's two plants, the pendulum and the gyro
+/// (the arm has 3; the spec-level pieces are generic over the state size).
 pub const N: usize = 2;
 
-/// Reads a 2-vector from the spec, naming `key` when it has the wrong length
+/// Reads an N-vector from the spec, naming `key` when it has the wrong length
 /// or a non-finite entry.
-pub fn vector<T: Scalar>(key: &str, v: &[f64]) -> Result<SVector<T, N>, ScenarioError> {
+pub fn vector<T: Scalar, const N: usize>(key: &str, v: &[f64]) -> Result<SVector<T, N>, ScenarioError> {
     if v.len() != N {
         return Err(ScenarioError::invalid(
             key,
@@ -118,27 +119,27 @@ impl<T: Scalar> ToScalar for SpecDisturbance<T> {
     }
 }
 
-impl<T: Scalar> Disturbance<T, N> for SpecDisturbance<T> {
+impl<T: Scalar, const N: usize> Disturbance<T, N> for SpecDisturbance<T> {
     #[inline]
     fn value(&self, t: T, x: &SVector<T, N>) -> T {
         // Summed from the first present part (no leading `0 +`).
         let mut sum: Option<T> = None;
         let mut add = |v: T| sum = Some(sum.map_or(v, |s| s + v));
         if let Some(c) = &self.constant {
-            add(c.value(t, x));
+            add(Disturbance::<T, N>::value(c, t, x));
         }
         if let Some(r) = &self.ramp {
-            add(r.value(t, x));
+            add(Disturbance::<T, N>::value(r, t, x));
         }
         for s in &self.sinusoids {
-            add(s.value(t, x));
+            add(Disturbance::<T, N>::value(s, t, x));
         }
         if let Some(s) = &self.state_product {
-            add(s.value(t, x));
+            add(Disturbance::<T, N>::value(s, t, x));
         }
         if !self.gyro.is_empty() {
             for g in &self.gyro {
-                add(g.value(t, x));
+                add(Disturbance::<T, N>::value(g, t, x));
             }
         }
         sum.unwrap_or_else(T::zero)
@@ -228,7 +229,7 @@ impl<T: Scalar> ToScalar for SpecInputUncertainty<T> {
     }
 }
 
-impl<T: Scalar> InputUncertainty<T, N> for SpecInputUncertainty<T> {
+impl<T: Scalar, const N: usize> InputUncertainty<T, N> for SpecInputUncertainty<T> {
     #[inline]
     fn value(&self, t: T, x: &SVector<T, N>) -> T {
         match self {
@@ -244,14 +245,14 @@ impl<T: Scalar> InputUncertainty<T, N> for SpecInputUncertainty<T> {
 
 /// The reference of the spec.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum SpecReference<T: Scalar> {
+pub enum SpecReference<T: Scalar, const N: usize = 2> {
     /// Constant x_d.
     Constant(ConstantReference<T, N>),
     /// Sinusoidal x1d.
     Sinusoid(SinusoidalReference<T>),
 }
 
-impl<T: Scalar> SpecReference<T> {
+impl<T: Scalar, const N: usize> SpecReference<T, N> {
     /// Builds the reference, naming `reference.…` on a bad value.
     pub fn new(spec: &ReferenceSpec) -> Result<Self, ScenarioError> {
         let err = |e| ScenarioError::parameter("reference", e);
@@ -271,9 +272,9 @@ impl<T: Scalar> SpecReference<T> {
     }
 }
 
-impl<T: Scalar> ToScalar for SpecReference<T> {
-    type With<U: Scalar> = SpecReference<U>;
-    fn to_scalar<U: Scalar>(&self) -> Result<SpecReference<U>, ParameterError> {
+impl<T: Scalar, const N: usize> ToScalar for SpecReference<T, N> {
+    type With<U: Scalar> = SpecReference<U, N>;
+    fn to_scalar<U: Scalar>(&self) -> Result<SpecReference<U, N>, ParameterError> {
         Ok(match self {
             SpecReference::Constant(r) => SpecReference::Constant(r.to_scalar()?),
             SpecReference::Sinusoid(r) => SpecReference::Sinusoid(r.to_scalar()?),
@@ -281,7 +282,7 @@ impl<T: Scalar> ToScalar for SpecReference<T> {
     }
 }
 
-impl<T: Scalar> Reference<T, N> for SpecReference<T> {
+impl<T: Scalar, const N: usize> Reference<T, N> for SpecReference<T, N> {
     #[inline]
     fn at(&self, t: T) -> ReferencePoint<T, N> {
         match self {

@@ -123,7 +123,11 @@ const COMMENTS: &[(&str, &str, &str)] = &[
     ),
     ("", "name", "record file stem: the run writes DIR/NAME.csv"),
     ("", "description", "one line on what the scenario shows"),
-    ("", "x0", "initial plant state x(0) = [x1, x2] (pendulum: rad, rad/s)"),
+    (
+        "",
+        "x0",
+        "initial plant state x(0) = [x1, ..., xn] (pendulum: rad, rad/s; arm: q, dq/dt, d2q/dt2)",
+    ),
     (
         "",
         "d_hat0",
@@ -137,6 +141,16 @@ const COMMENTS: &[(&str, &str, &str)] = &[
     ("plant", "alpha_sq", "alpha^2 (1/s^2)"),
     ("plant", "c1", "linear damping c1 (1/s)"),
     ("plant", "c2", "cubic damping c2 (s/rad^2)"),
+    ("plant", "rotor_inertia", "motor rotor inertia J (kg m^2)"),
+    ("plant", "link_mass", "link mass m (kg)"),
+    ("plant", "load_mass", "load mass M0 at the tip (kg)"),
+    ("plant", "link_length", "link length L0 (m)"),
+    ("plant", "load_radius", "load radius R0 (m)"),
+    ("plant", "viscous_friction", "joint viscous friction B0 (N m s/rad)"),
+    ("plant", "inductance", "armature inductance L (H)"),
+    ("plant", "resistance", "armature resistance R (Ohm)"),
+    ("plant", "back_emf", "back-emf constant K_B (V s/rad)"),
+    ("plant", "torque_constant", "torque constant K_tau (N m/A)"),
     ("truth.disturbance", "value", "d = value (units of the input)"),
     ("truth.disturbance", "slope", "d = slope t (units of the input per s)"),
     ("truth.disturbance", "amplitude", "amplitude (units of the input)"),
@@ -295,7 +309,16 @@ const ENUM_KEYS: &[EnumKey] = &[
         key: "kind",
         prefix: "",
         accepted: || accepted_names::<PlantSpec>(true),
-        note: |n| note_in(&[("pendulum", "(eq. 39)"), ("gyro", "(eq. 41)")], n),
+        note: |n| {
+            note_in(
+                &[
+                    ("pendulum", "(eq. 39)"),
+                    ("gyro", "(eq. 41)"),
+                    ("arm", "(3 states, method 6.1)"),
+                ],
+                n,
+            )
+        },
     },
     EnumKey {
         section: "truth.disturbance",
@@ -819,7 +842,7 @@ mod tests {
         // A note table naming a variant that no longer exists would be a
         // silent stale entry: every noted name is among the accepted ones.
         let noted = [
-            ("plant", &["pendulum", "gyro"][..]),
+            ("plant", &["pendulum", "gyro", "arm"][..]),
             ("controller", &["smc", "adaptive"]),
             ("controller.switching", &["saturation"]),
             ("controller.approximator", &["gaussian"]),

@@ -10,6 +10,7 @@
 //! one number set by its dotted key path ([`SpecEditor`]).
 
 mod adaptive;
+mod arm_scenario;
 mod build;
 mod builtin;
 mod canonical;
@@ -43,7 +44,7 @@ pub use sampling::{MAX_SEED, SampledParts, sampled_parts};
 pub use spec::*;
 pub use spec_controller::{
     BuiltController, SpecAdaptive, SpecAdaptive10, SpecAdaptive10State, SpecAdaptive25, SpecAdaptive25State,
-    SpecAdaptiveState, SpecBoundEstimator, SpecController, SpecControllerState,
+    SpecAdaptiveState, SpecBoundEstimator, SpecChainController, SpecController, SpecControllerState,
 };
 pub use spec_observer::{MAX_SPEC_OBSERVER_STATES, SpecObserver, SpecObserverState};
 pub use spec_plant::SpecPlant;

@@ -9,16 +9,20 @@ use crate::{ScenarioError, controllers, observers, spec::*};
 use dobc_core::nalgebra::SVector;
 use dobc_core::{
     ClosedLoop, Controller, DigitalLoop, DigitalOutput, DigitalState, DisturbanceObserver, Dop853, DormandPrince45,
-    GaussianNoise, Integrator, LoopOutput, LoopState, Plant, Recorder, Reference, RunSettings, SampledSettings,
-    SampledState, Scalar, TruePlant, Truth, lit, simulate, simulate_sampled, to_f64,
+    GaussianNoise, Integrator, LoopOutput, LoopState, ModelError, NoModelError, Plant, Recorder, Reference,
+    RunSettings, SampledSettings, SampledState, Scalar, TruePlant, Truth, lit, simulate, simulate_sampled, to_f64,
 };
 use dobc_io::{RowSink, column_names, diagnostic_names, fill_row, push_sampled, sampled_column_names};
 use dobc_observers::LinearGain;
-use dobc_plants::{Gyro, GyroParameters, InvertedPendulum, PendulumParameters};
+use dobc_plants::{ArmParameters, Gyro, GyroParameters, InvertedPendulum, PendulumParameters, SingleLinkArm};
 
 /// The truth of a scenario: a built-in plant with the spec's Δf, Δu and d
-/// (eqs. 1, 20).
-pub type SpecTruth<T> = Truth<SpecPlant<T>, SpecDisturbance<T>, SpecModelError<T>, SpecInputUncertainty<T>>;
+/// (eqs. 1, 20). For the paper's two plants `P` is [`SpecPlant`] and `Df`
+/// [`SpecModelError`]; for the arm (3 states) `P` is
+/// [`SingleLinkArm`] and `Df` is [`NoModelError`] (the pendulum's and the
+/// gyro's Δf are 2-state models).
+pub type SpecTruth<T, P = SpecPlant<T>, Df = SpecModelError<T>> =
+    Truth<P, SpecDisturbance<T>, Df, SpecInputUncertainty<T>>;
 
 /// The closed loop a scenario builds in scalar type `T` for any observer
 /// but the NDO: plant, observer and controller are chosen at run time
@@ -28,19 +32,49 @@ pub type SpecTruth<T> = Truth<SpecPlant<T>, SpecDisturbance<T>, SpecModelError<T
 /// the typed [`dobc_observers::Ndo`] instead (the paper's loops, kept free of
 /// the observer's dispatch). So the runner compiles six loops per scalar
 /// type (two observer types × one per controller enum, by state size), not
-/// one per combination.
+/// one per combination. (The arm's loops, of 3 states, are
+/// `ClosedLoop<3, SpecTruth<T, SingleLinkArm<T>, NoModelError>, _,
+/// SpecChainController<T, 3>, SpecReference<T, 3>>`, with the typed NDO or
+/// [`SpecObserver<T, 3>`]: two more per scalar type.)
 pub type SpecLoop<T, C = SpecController<T>> = ClosedLoop<N, SpecTruth<T>, SpecObserver<T>, C, SpecReference<T>>;
 
-/// The closed loop a scenario builds, handed to a visitor. It is a
-/// [`SpecLoop`] (or, with the NDO, the same loop with the typed NDO) of one of the three controller enums; the visitor stays generic over the parts so that it can
-/// rebuild the loop with a typed component (the verifiers put in the
-/// typed controller whose claim they check).
+/// The closed loop a scenario builds, handed to a visitor. For the paper's
+/// two plants it is a [`SpecLoop`] (or, with the NDO, the same loop with
+/// the typed NDO) of one of the three controller enums, at state size 2;
+/// for the arm a loop of state size 3 (see [`SpecLoop`]). The visitor
+/// stays generic over the state size and the parts, so that it can rebuild
+/// the loop with a typed component (the verifiers put in the typed
+/// controller whose claim they check).
 pub trait LoopVisitor<T: Scalar> {
     /// What the visit returns.
     type Output;
 
+    /// Receives the closed loop of `NS` states, its initial state and the
+    /// run settings.
+    fn visit<const NS: usize, P, O, C, R>(
+        self,
+        closed_loop: ClosedLoop<NS, P, O, C, R>,
+        initial: LoopState<T, NS, O::State, C::State>,
+        settings: RunSettings<T>,
+    ) -> Self::Output
+    where
+        P: TruePlant<T, NS>,
+        O: DisturbanceObserver<T, NS>,
+        C: Controller<T, NS>,
+        R: Reference<T, NS>;
+}
+
+/// A visitor of the loops of the paper's two plants only (state size 2):
+/// what needs a 2-state piece of the spec, such as its Δf
+/// ([`SpecModelError`]; the Theorem 2 check of `verify`), visits through
+/// [`with_paper_loop`]. Every [`LoopVisitor`] is one.
+#[cfg_attr(not(feature = "verify"), allow(dead_code))]
+pub(crate) trait PaperVisitor<T: Scalar> {
+    /// What the visit returns.
+    type Output;
+
     /// Receives the closed loop, its initial state and the run settings.
-    fn visit<P, O, C, R>(
+    fn visit_paper<P, O, C, R>(
         self,
         closed_loop: ClosedLoop<N, P, O, C, R>,
         initial: LoopState<T, N, O::State, C::State>,
@@ -53,29 +87,52 @@ pub trait LoopVisitor<T: Scalar> {
         R: Reference<T, N>;
 }
 
-/// Builds the scenario's closed loop in scalar type `T` and hands it to
-/// `visitor`. Every value is checked first; a bad one is an error naming its
-/// key.
-pub fn with_closed_loop<T: Scalar, V: LoopVisitor<T>>(
+impl<T: Scalar, V: LoopVisitor<T>> PaperVisitor<T> for V {
+    type Output = V::Output;
+
+    fn visit_paper<P, O, C, R>(
+        self,
+        closed_loop: ClosedLoop<N, P, O, C, R>,
+        initial: LoopState<T, N, O::State, C::State>,
+        settings: RunSettings<T>,
+    ) -> Self::Output
+    where
+        P: TruePlant<T, N>,
+        O: DisturbanceObserver<T, N>,
+        C: Controller<T, N>,
+        R: Reference<T, N>,
+    {
+        self.visit(closed_loop, initial, settings)
+    }
+}
+
+/// [`with_closed_loop`] for a [`PaperVisitor`]: the pendulum's and the
+/// gyro's loops; another plant is an error naming `plant.kind`.
+#[cfg_attr(not(feature = "verify"), allow(dead_code))]
+pub(crate) fn with_paper_loop<T: Scalar, V: PaperVisitor<T>>(
     spec: &ScenarioSpec,
     visitor: V,
+    what: &str,
 ) -> Result<V::Output, ScenarioError> {
     let settings = settings::<T>(spec)?;
     crate::sampled_parts::<T>(spec)?;
-    let x0 = vector::<T>("x0", &spec.x0)?;
-    if !spec.d_hat0.is_finite() {
-        return Err(ScenarioError::invalid(
-            "d_hat0",
-            format!("{} is not finite", spec.d_hat0),
-        ));
+    match paper_plant::<T>(spec)? {
+        Some(plant) => Parts::new(spec, settings, visitor)?.with_paper_plant(plant),
+        None => Err(ScenarioError::invalid(
+            "plant.kind",
+            format!(
+                "\"{}\" has {} states; {what} is for the 2-state plants (pendulum, gyro)",
+                spec.plant.kind(),
+                spec.plant.state_size()
+            ),
+        )),
     }
-    let parts = Parts {
-        spec,
-        x0,
-        settings,
-        visitor,
-    };
-    match spec.plant {
+}
+
+/// The spec's plant when it is the pendulum or the gyro.
+fn paper_plant<T: Scalar>(spec: &ScenarioSpec) -> Result<Option<SpecPlant<T>>, ScenarioError> {
+    let plant_error = |e| ScenarioError::parameter("plant", e);
+    Ok(match spec.plant {
         PlantSpec::Pendulum {
             gravity,
             cart_mass,
@@ -88,9 +145,7 @@ pub fn with_closed_loop<T: Scalar, V: LoopVisitor<T>>(
                 pole_mass: lit(pole_mass),
                 half_length: lit(half_length),
             };
-            parts.with_plant(SpecPlant::Pendulum(
-                InvertedPendulum::new(p).map_err(|e| ScenarioError::parameter("plant", e))?,
-            ))
+            Some(SpecPlant::Pendulum(InvertedPendulum::new(p).map_err(plant_error)?))
         }
         PlantSpec::Gyro { alpha_sq, c1, c2 } => {
             let p = GyroParameters {
@@ -98,9 +153,61 @@ pub fn with_closed_loop<T: Scalar, V: LoopVisitor<T>>(
                 c1: lit(c1),
                 c2: lit(c2),
             };
-            parts.with_plant(SpecPlant::Gyro(
-                Gyro::new(p).map_err(|e| ScenarioError::parameter("plant", e))?,
-            ))
+            Some(SpecPlant::Gyro(Gyro::new(p).map_err(plant_error)?))
+        }
+        PlantSpec::Arm { .. } => None,
+    })
+}
+
+/// Builds the scenario's closed loop in scalar type `T` and hands it to
+/// `visitor`. Every value is checked first; a bad one is an error naming its
+/// key.
+pub fn with_closed_loop<T: Scalar, V: LoopVisitor<T>>(
+    spec: &ScenarioSpec,
+    visitor: V,
+) -> Result<V::Output, ScenarioError> {
+    let settings = settings::<T>(spec)?;
+    crate::sampled_parts::<T>(spec)?;
+    if !spec.d_hat0.is_finite() {
+        return Err(ScenarioError::invalid(
+            "d_hat0",
+            format!("{} is not finite", spec.d_hat0),
+        ));
+    }
+    if let Some(plant) = paper_plant::<T>(spec)? {
+        return Parts::new(spec, settings, visitor)?.with_paper_plant(plant);
+    }
+    let plant_error = |e| ScenarioError::parameter("plant", e);
+    match spec.plant {
+        PlantSpec::Pendulum { .. } | PlantSpec::Gyro { .. } => unreachable!("built by paper_plant above"),
+        PlantSpec::Arm {
+            rotor_inertia,
+            link_mass,
+            load_mass,
+            link_length,
+            load_radius,
+            viscous_friction,
+            inductance,
+            resistance,
+            back_emf,
+            torque_constant,
+            gravity,
+        } => {
+            let p = ArmParameters {
+                rotor_inertia: lit(rotor_inertia),
+                link_mass: lit(link_mass),
+                load_mass: lit(load_mass),
+                link_length: lit(link_length),
+                load_radius: lit(load_radius),
+                viscous_friction: lit(viscous_friction),
+                inductance: lit(inductance),
+                resistance: lit(resistance),
+                back_emf: lit(back_emf),
+                torque_constant: lit(torque_constant),
+                gravity: lit(gravity),
+            };
+            let plant = SingleLinkArm::new(p).map_err(plant_error)?;
+            Parts::<_, _, 3>::new(spec, settings, visitor)?.with_chain_plant(plant)
         }
     }
 }
@@ -142,21 +249,84 @@ fn settings<T: Scalar>(spec: &ScenarioSpec) -> Result<RunSettings<T>, ScenarioEr
     Ok(s)
 }
 
-/// The pieces carried down from the checks to the loop.
-struct Parts<'a, T: Scalar, V> {
+/// The pieces carried down from the checks to the loop of `NS` states.
+struct Parts<'a, T: Scalar, V, const NS: usize> {
     spec: &'a ScenarioSpec,
-    x0: SVector<T, N>,
+    x0: SVector<T, NS>,
     settings: RunSettings<T>,
     visitor: V,
 }
 
-impl<T: Scalar, V: LoopVisitor<T>> Parts<'_, T, V> {
-    fn with_plant(self, plant: SpecPlant<T>) -> Result<V::Output, ScenarioError> {
+impl<'a, T: Scalar, V, const NS: usize> Parts<'a, T, V, NS> {
+    /// Reads x(0), naming `x0` when it does not have `NS` entries.
+    fn new(spec: &'a ScenarioSpec, settings: RunSettings<T>, visitor: V) -> Result<Self, ScenarioError> {
+        Ok(Self {
+            spec,
+            x0: vector::<T, NS>("x0", &spec.x0)?,
+            settings,
+            visitor,
+        })
+    }
+
+    /// The truth of `plant` with the spec's d and Δu, and Δf `model_error`.
+    fn truth<P, Df>(&self, plant: P, model_error: Df) -> Result<SpecTruth<T, P, Df>, ScenarioError> {
         let truth = &self.spec.truth;
-        let truth = Truth::new(plant, SpecDisturbance::<T>::new(&truth.disturbance)?)
-            .with_model_error(SpecModelError::<T>::new(&truth.model_error)?)
-            .with_input_uncertainty(SpecInputUncertainty::<T>::new(&truth.input_uncertainty)?);
-        let observer = observers::spec_observer::<T>(&self.spec.observer)?;
+        Ok(Truth::new(plant, SpecDisturbance::<T>::new(&truth.disturbance)?)
+            .with_model_error(model_error)
+            .with_input_uncertainty(SpecInputUncertainty::<T>::new(&truth.input_uncertainty)?))
+    }
+}
+
+impl<T: Scalar, V: LoopVisitor<T>, const NS: usize> Parts<'_, T, V, NS> {
+    /// A plant of any state size (the arm): the observers of
+    /// [`SpecObserver`] (the NDO typed) and the controllers of
+    /// [`SpecChainController`]; Δf must be none (the spec's Δf kinds are
+    /// the 2-state plants').
+    fn with_chain_plant<P: Plant<T, NS>>(self, plant: P) -> Result<V::Output, ScenarioError> {
+        let kind = self.spec.plant.kind();
+        let model_error = match &self.spec.truth.model_error {
+            ModelErrorSpec::None => NoModelError,
+            other => {
+                let name = match other {
+                    ModelErrorSpec::Pendulum { .. } => "pendulum",
+                    _ => "gyro",
+                };
+                return Err(ScenarioError::invalid(
+                    "truth.model_error.kind",
+                    format!("\"{name}\" is the {name}'s Delta f, of 2 states; the {kind} plant has {NS}: use \"none\""),
+                ));
+            }
+        };
+        let truth = self.truth(plant, model_error)?;
+        let observer = observers::spec_observer::<T, NS>(&self.spec.observer)?;
+        let reference = SpecReference::<T, NS>::new(&self.spec.reference)?;
+        let controller = controllers::chain_controller::<T, NS>(&self.spec.controller, kind)?;
+        match observer {
+            SpecObserver::Ndo(ndo) => {
+                check_observer_gain(ndo.gain(), &self.x0, truth.nominal())?;
+                Ok(self.finish(ClosedLoop::new(truth, ndo, controller, reference)))
+            }
+            other => Ok(self.finish(ClosedLoop::new(truth, other, controller, reference))),
+        }
+    }
+
+    fn finish<P, Df, O, C>(self, lp: ClosedLoop<NS, SpecTruth<T, P, Df>, O, C, SpecReference<T, NS>>) -> V::Output
+    where
+        P: Plant<T, NS>,
+        Df: ModelError<T, NS>,
+        O: DisturbanceObserver<T, NS>,
+        C: Controller<T, NS>,
+    {
+        let initial = lp.initial_state(self.x0, lit(self.spec.d_hat0));
+        self.visitor.visit(lp, initial, self.settings)
+    }
+}
+
+impl<T: Scalar, V: PaperVisitor<T>> Parts<'_, T, V, N> {
+    /// The paper's pendulum or gyro: every observer and controller kind.
+    fn with_paper_plant(self, plant: SpecPlant<T>) -> Result<V::Output, ScenarioError> {
+        let truth = self.truth(plant, SpecModelError::<T>::new(&self.spec.truth.model_error)?)?;
+        let observer = observers::spec_observer::<T, N>(&self.spec.observer)?;
         let reference = SpecReference::<T>::new(&self.spec.reference)?;
         let controller = controllers::spec_controller::<T>(&self.spec.controller)?;
         // The NDO keeps its own loop type: through `SpecObserver` its
@@ -180,27 +350,28 @@ impl<T: Scalar, V: LoopVisitor<T>> Parts<'_, T, V> {
         reference: SpecReference<T>,
     ) -> V::Output {
         match controller {
-            BuiltController::Small(c) => self.finish(ClosedLoop::new(truth, observer, c, reference)),
-            BuiltController::Adaptive10(c) => self.finish(ClosedLoop::new(truth, observer, c, reference)),
-            BuiltController::Adaptive25(c) => self.finish(ClosedLoop::new(truth, observer, c, reference)),
+            BuiltController::Small(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
+            BuiltController::Adaptive10(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
+            BuiltController::Adaptive25(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
         }
     }
 
-    fn finish<O: DisturbanceObserver<T, N>, C: Controller<T, N>>(
-        self,
-        lp: ClosedLoop<N, SpecTruth<T>, O, C, SpecReference<T>>,
-    ) -> V::Output {
+    fn finish_paper<O, C>(self, lp: ClosedLoop<N, SpecTruth<T>, O, C, SpecReference<T>>) -> V::Output
+    where
+        O: DisturbanceObserver<T, N>,
+        C: Controller<T, N>,
+    {
         let initial = lp.initial_state(self.x0, lit(self.spec.d_hat0));
-        self.visitor.visit(lp, initial, self.settings)
+        self.visitor.visit_paper(lp, initial, self.settings)
     }
 }
 
 /// The NDO needs λ(x) = l(x) g2(x) > 0 (eq. 13); a gain that breaks it at the
 /// initial state is refused before the run, naming `observer.l` (elsewhere
 /// the loop reports it where it happens).
-fn check_observer_gain<T: Scalar, P: Plant<T, N>>(
-    gain: &LinearGain<T, N>,
-    x0: &SVector<T, N>,
+fn check_observer_gain<T: Scalar, const NS: usize, P: Plant<T, NS>>(
+    gain: &LinearGain<T, NS>,
+    x0: &SVector<T, NS>,
     plant: &P,
 ) -> Result<(), ScenarioError> {
     use dobc_observers::ObserverGain;
@@ -234,16 +405,16 @@ struct RowRecorder<'a, O, C> {
 
 impl<O, C> RowRecorder<'_, O, C> {
     /// Fills the row's values up to the component diagnostics.
-    fn fill<T: Scalar>(
+    fn fill<T: Scalar, const NS: usize>(
         &mut self,
         t: T,
-        x: &SVector<T, N>,
-        o: &LoopOutput<T, N>,
+        x: &SVector<T, NS>,
+        o: &LoopOutput<T, NS>,
         observer: &O::State,
         controller: &C::State,
     ) where
-        O: DisturbanceObserver<T, N>,
-        C: Controller<T, N>,
+        O: DisturbanceObserver<T, NS>,
+        C: Controller<T, NS>,
     {
         fill_row(
             &mut self.values,
@@ -258,7 +429,7 @@ impl<O, C> RowRecorder<'_, O, C> {
     }
 
     /// Keeps the summary figures of one evaluated row.
-    fn account<T: Scalar>(&mut self, t: T, x: &SVector<T, N>, o: &LoopOutput<T, N>) {
+    fn account<T: Scalar, const NS: usize>(&mut self, t: T, x: &SVector<T, NS>, o: &LoopOutput<T, NS>) {
         let sm = &mut self.summary;
         sm.steps += 1;
         sm.t_final = to_f64(t);
@@ -270,31 +441,31 @@ impl<O, C> RowRecorder<'_, O, C> {
     }
 }
 
-impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>>
-    Recorder<T, LoopState<T, N, O::State, C::State>, LoopOutput<T, N>> for RowRecorder<'_, O, C>
+impl<T: Scalar, const NS: usize, O: DisturbanceObserver<T, NS>, C: Controller<T, NS>>
+    Recorder<T, LoopState<T, NS, O::State, C::State>, LoopOutput<T, NS>> for RowRecorder<'_, O, C>
 {
-    fn record(&mut self, t: T, s: &LoopState<T, N, O::State, C::State>, o: &LoopOutput<T, N>) -> std::io::Result<()> {
+    fn record(&mut self, t: T, s: &LoopState<T, NS, O::State, C::State>, o: &LoopOutput<T, NS>) -> std::io::Result<()> {
         self.fill(t, &s.x, o, &s.observer, &s.controller);
         self.sink.row(&self.values)
     }
 
-    fn observe(&mut self, t: T, s: &LoopState<T, N, O::State, C::State>, o: &LoopOutput<T, N>) {
+    fn observe(&mut self, t: T, s: &LoopState<T, NS, O::State, C::State>, o: &LoopOutput<T, NS>) {
         self.account(t, &s.x, o);
     }
 }
 
 /// The state of a sampled-data run of the scenario loop.
-type DigitalRunState<T, O, C> = SampledState<
-    SVector<T, N>,
-    DigitalState<T, <O as DisturbanceObserver<T, N>>::State, <C as Controller<T, N>>::State>,
+type DigitalRunState<T, const NS: usize, O, C> = SampledState<
+    SVector<T, NS>,
+    DigitalState<T, <O as DisturbanceObserver<T, NS>>::State, <C as Controller<T, NS>>::State>,
 >;
 
 /// One row per sample (method §11): the contract columns, the truth's, the
 /// components', then [`sampled_column_names`].
-impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>>
-    Recorder<T, DigitalRunState<T, O, C>, DigitalOutput<T, N>> for RowRecorder<'_, O, C>
+impl<T: Scalar, const NS: usize, O: DisturbanceObserver<T, NS>, C: Controller<T, NS>>
+    Recorder<T, DigitalRunState<T, NS, O, C>, DigitalOutput<T, NS>> for RowRecorder<'_, O, C>
 {
-    fn record(&mut self, t: T, s: &DigitalRunState<T, O, C>, o: &DigitalOutput<T, N>) -> std::io::Result<()> {
+    fn record(&mut self, t: T, s: &DigitalRunState<T, NS, O, C>, o: &DigitalOutput<T, NS>) -> std::io::Result<()> {
         self.fill(
             t,
             &s.continuous,
@@ -306,7 +477,7 @@ impl<T: Scalar, O: DisturbanceObserver<T, N>, C: Controller<T, N>>
         self.sink.row(&self.values)
     }
 
-    fn observe(&mut self, t: T, s: &DigitalRunState<T, O, C>, o: &DigitalOutput<T, N>) {
+    fn observe(&mut self, t: T, s: &DigitalRunState<T, NS, O, C>, o: &DigitalOutput<T, NS>) {
         self.account(t, &s.continuous, &o.signals);
     }
 }
@@ -320,17 +491,17 @@ struct RunVisitor<'a> {
 impl<T: Scalar> LoopVisitor<T> for RunVisitor<'_> {
     type Output = Result<Summary, ScenarioError>;
 
-    fn visit<P, O, C, R>(
+    fn visit<const NS: usize, P, O, C, R>(
         self,
-        lp: ClosedLoop<N, P, O, C, R>,
-        initial: LoopState<T, N, O::State, C::State>,
+        lp: ClosedLoop<NS, P, O, C, R>,
+        initial: LoopState<T, NS, O::State, C::State>,
         mut settings: RunSettings<T>,
     ) -> Self::Output
     where
-        P: TruePlant<T, N>,
-        O: DisturbanceObserver<T, N>,
-        C: Controller<T, N>,
-        R: Reference<T, N>,
+        P: TruePlant<T, NS>,
+        O: DisturbanceObserver<T, NS>,
+        C: Controller<T, NS>,
+        R: Reference<T, NS>,
     {
         settings.record_every = self.record_every;
         let sampled = crate::sampled_parts::<T>(self.spec)?;
@@ -338,7 +509,7 @@ impl<T: Scalar> LoopVisitor<T> for RunVisitor<'_> {
             name: self.spec.name.clone(),
             steps: 0,
             t_final: 0.0,
-            x_final: Vec::with_capacity(N),
+            x_final: Vec::with_capacity(NS),
             final_error: f64::NAN,
             max_abs_u: 0.0,
             evaluations: None,
@@ -353,11 +524,11 @@ impl<T: Scalar> LoopVisitor<T> for RunVisitor<'_> {
                 .with_delay(parts.delay);
         }
         let lp = &digital.closed_loop;
-        let mut extra = diagnostic_names::<T, N, _, _>(&lp.observer, &lp.controller);
+        let mut extra = diagnostic_names::<T, NS, _, _>(&lp.observer, &lp.controller);
         if sampled.is_some() {
-            extra.extend(sampled_column_names(N));
+            extra.extend(sampled_column_names(NS));
         }
-        let names = column_names(N, &extra);
+        let names = column_names(NS, &extra);
         if let Err(e) = self.sink.columns(&names) {
             return Err(ScenarioError::run(e.into(), summary));
         }
@@ -426,16 +597,16 @@ pub fn validate(spec: &ScenarioSpec) -> Result<(), ScenarioError> {
     struct Check;
     impl LoopVisitor<f64> for Check {
         type Output = ();
-        fn visit<P, O, C, R>(
+        fn visit<const NS: usize, P, O, C, R>(
             self,
-            _closed_loop: ClosedLoop<N, P, O, C, R>,
-            _initial: LoopState<f64, N, O::State, C::State>,
+            _closed_loop: ClosedLoop<NS, P, O, C, R>,
+            _initial: LoopState<f64, NS, O::State, C::State>,
             _settings: RunSettings<f64>,
         ) where
-            P: TruePlant<f64, N>,
-            O: DisturbanceObserver<f64, N>,
-            C: Controller<f64, N>,
-            R: Reference<f64, N>,
+            P: TruePlant<f64, NS>,
+            O: DisturbanceObserver<f64, NS>,
+            C: Controller<f64, NS>,
+            R: Reference<f64, NS>,
         {
         }
     }

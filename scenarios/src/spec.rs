@@ -119,6 +119,52 @@ pub enum PlantSpec {
         /// Cubic damping c2.
         c2: f64,
     },
+    /// The single-link arm driven by a DC motor, in normal form (state
+    /// size 3; method §6.1, Dawson, Carroll & Schneider 1994): the
+    /// parameters of [`dobc_plants::ArmParameters`].
+    Arm {
+        /// Rotor inertia J (kg m²).
+        rotor_inertia: f64,
+        /// Link mass m (kg).
+        link_mass: f64,
+        /// Load mass M0 (kg).
+        load_mass: f64,
+        /// Link length L0 (m).
+        link_length: f64,
+        /// Load radius R0 (m).
+        load_radius: f64,
+        /// Viscous friction at the joint B0 (N m s/rad).
+        viscous_friction: f64,
+        /// Armature inductance L (H).
+        inductance: f64,
+        /// Armature resistance R (Ω).
+        resistance: f64,
+        /// Back-emf constant K_B (V s/rad).
+        back_emf: f64,
+        /// Torque constant K_τ (N m/A).
+        torque_constant: f64,
+        /// Gravitational acceleration G (m/s²).
+        gravity: f64,
+    },
+}
+
+impl PlantSpec {
+    /// Its state size n: 2 for the pendulum and the gyro, 3 for the arm.
+    pub fn state_size(&self) -> usize {
+        match self {
+            PlantSpec::Pendulum { .. } | PlantSpec::Gyro { .. } => 2,
+            PlantSpec::Arm { .. } => 3,
+        }
+    }
+
+    /// Its name in the file (`[plant] kind`).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            PlantSpec::Pendulum { .. } => "pendulum",
+            PlantSpec::Gyro { .. } => "gyro",
+            PlantSpec::Arm { .. } => "arm",
+        }
+    }
 }
 
 /// One additive term of the disturbance d(t, x).

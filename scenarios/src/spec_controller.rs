@@ -69,9 +69,9 @@ trait Slot<S>: Sized {
 /// controller kind made (impossible within one run: its states all come
 /// from its one controller).
 #[inline]
-fn typed<'s, T: Scalar, C: Controller<T, N>, F: VectorFields<T, N>, S>(
+fn typed<'s, T: Scalar, const M: usize, C: Controller<T, M>, F: VectorFields<T, M>, S>(
     _c: &C,
-    input: &ControllerInput<'_, T, N, F>,
+    input: &ControllerInput<'_, T, M, F>,
     s: &'s S,
 ) -> Result<&'s C::State, EvalError>
 where
@@ -85,21 +85,14 @@ where
     })
 }
 
-/// Defines a run-time dispatched controller enum `$name` over the typed
-/// controllers `$ty` (variant `$v`), with its state enum `$state` over the
-/// typed states `$sty` (variant `$sv`), and their `Controller` and
-/// `OdeState` implementations, each arm calling the typed one.
-macro_rules! dispatched_controller {
+/// Defines the state enum `$state` of a run-time dispatched controller
+/// over the typed states `$sty` (variant `$sv`), with its `OdeState`
+/// implementation and the typed states' [`Slot`]s, each arm calling the
+/// typed state's.
+macro_rules! dispatched_state {
     (
-        $(#[$meta:meta])* $name:ident { $($(#[$vmeta:meta])* $v:ident($ty:ty)),+ $(,)? }
         $(#[$smeta:meta])* $state:ident { $($(#[$svmeta:meta])* $sv:ident($sty:ty)),+ $(,)? }
     ) => {
-        $(#[$meta])*
-        #[derive(Debug, Clone)]
-        pub enum $name<T: Scalar> {
-            $($(#[$vmeta])* $v($ty)),+
-        }
-
         $(#[$smeta])*
         #[derive(Debug, Clone, PartialEq)]
         pub enum $state<T: Scalar> {
@@ -181,12 +174,33 @@ macro_rules! dispatched_controller {
             }
         }
 
-        impl<T: Scalar> Controller<T, N> for $name<T> {
+    };
+}
+
+/// Defines a run-time dispatched controller enum `$name` over the typed
+/// controllers `$ty` (variant `$v`) for the state size `$n`, with the state
+/// enum `$state` (made by `dispatched_state!`), and its `Controller`
+/// implementation, each arm calling the typed one. `[$($g)*]` are the
+/// generics after `T` (`, const N: usize` for every state size, empty for
+/// one), `[$($a)*]` their arguments.
+macro_rules! dispatched_controller {
+    (
+        [$($g:tt)*] [$($a:tt)*] $n:tt;
+        $(#[$meta:meta])* $name:ident { $($(#[$vmeta:meta])* $v:ident($ty:ty)),+ $(,)? }
+        state $state:ident
+    ) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone)]
+        pub enum $name<T: Scalar $($g)*> {
+            $($(#[$vmeta])* $v($ty)),+
+        }
+
+        impl<T: Scalar $($g)*> Controller<T, $n> for $name<T $($a)*> {
             type State = $state<T>;
 
             // A static law's state is `()`, packed like the others.
             #[allow(clippy::unit_arg)]
-            fn initial_state(&self, t0: T, x0: &SVector<T, N>, reference: &ReferencePoint<T, N>) -> Self::State {
+            fn initial_state(&self, t0: T, x0: &SVector<T, $n>, reference: &ReferencePoint<T, $n>) -> Self::State {
                 match self {
                     $($name::$v(c) => c.initial_state(t0, x0, reference).pack(),)+
                 }
@@ -196,9 +210,9 @@ macro_rules! dispatched_controller {
             // is (one match added per evaluation; measured with callgrind).
             #[allow(clippy::unit_arg)]
             #[inline(always)]
-            fn control<F: VectorFields<T, N>>(
+            fn control<F: VectorFields<T, $n>>(
                 &self,
-                input: &ControllerInput<'_, T, N, F>,
+                input: &ControllerInput<'_, T, $n, F>,
                 state: &Self::State,
             ) -> Result<ControlAction<T, Self::State>, EvalError> {
                 match self {
@@ -213,9 +227,9 @@ macro_rules! dispatched_controller {
                 }
             }
 
-            fn sampled_update<F: VectorFields<T, N>>(
+            fn sampled_update<F: VectorFields<T, $n>>(
                 &self,
-                input: &ControllerInput<'_, T, N, F>,
+                input: &ControllerInput<'_, T, $n, F>,
                 state: &Self::State,
                 rate: &Self::State,
                 period: T,
@@ -231,7 +245,7 @@ macro_rules! dispatched_controller {
 
             fn diagnostic_names(&self) -> Vec<String> {
                 match self {
-                    $($name::$v(c) => Controller::<T, N>::diagnostic_names(c),)+
+                    $($name::$v(c) => Controller::<T, $n>::diagnostic_names(c),)+
                 }
             }
 
@@ -239,7 +253,7 @@ macro_rules! dispatched_controller {
                 match self {
                     $($name::$v(c) => {
                         if let Some(s) = Slot::view(state) {
-                            Controller::<T, N>::diagnostics(c, s, out);
+                            Controller::<T, $n>::diagnostics(c, s, out);
                         }
                     })+
                 }
@@ -248,9 +262,24 @@ macro_rules! dispatched_controller {
     };
 }
 
+dispatched_state! {
+    /// The state of a [`SpecController`] or a [`SpecChainController`]: the
+    /// typed controller's own state, one variant per state type.
+    SpecControllerState {
+        /// A static law (open loop, eq. 14 on the linear or terminal surface).
+        Static(()),
+        /// The integral surface's ∫σ.
+        Integral(Vector1<T>),
+        /// The super-twisting integrator (and the linear surface's `()`).
+        SuperTwisting((Vector1<T>, ())),
+    }
+}
+
 dispatched_controller! {
-    /// A controller a scenario file names whose state has at most one
-    /// component, dispatched at run time (see the module documentation).
+    [] [] N;
+    /// A controller a scenario file names for the paper's 2-state plants
+    /// whose state has at most one component, dispatched at run time (see
+    /// the module documentation).
     SpecController {
         /// u ≡ 0.
         OpenLoop(ZeroInput),
@@ -263,27 +292,30 @@ dispatched_controller! {
         /// The super-twisting controller on the linear surface.
         Sta(SuperTwistingController<LinearSurface<T, N>, T>),
     }
-    /// The state of a [`SpecController`]: the typed controller's own state,
-    /// one variant per state type.
-    SpecControllerState {
-        /// A static law (open loop, eq. 14 on the linear or terminal surface).
-        Static(()),
-        /// The integral surface's ∫σ.
-        Integral(Vector1<T>),
-        /// The super-twisting integrator (and the linear surface's `()`).
-        SuperTwisting((Vector1<T>, ())),
-    }
+    state SpecControllerState
 }
 
 dispatched_controller! {
-    /// The adaptive controller of eq. (25) with 10 nodes, with or without
-    /// the bound estimator of eq. (28), dispatched at run time.
-    SpecAdaptive10 {
-        /// No bound estimator.
-        Plain(SpecAdaptive<T, 10, NoBoundEstimator>),
-        /// With the bound estimator of eq. (28).
-        Bounded(SpecAdaptive<T, 10, SpecBoundEstimator<T>>),
+    [, const M: usize] [, M] M;
+    /// A controller a scenario file names for a plant of any state size M
+    /// (the arm's 3): the kinds of [`SpecController`] defined for every
+    /// chain of integrators, dispatched at run time. The nonsingular
+    /// terminal surface σ = e1 + e2^{p/q}/β is a second-order design and
+    /// is not among them.
+    SpecChainController {
+        /// u ≡ 0.
+        OpenLoop(ZeroInput),
+        /// Eq. (14) on the linear surface σ = cᵀe.
+        Smc(SmcController<LinearSurface<T, M>, ReachingLaw<T>, T>),
+        /// Eq. (14) on the integral surface.
+        Ism(SmcController<IntegralSurface<T, M>, ReachingLaw<T>, T>),
+        /// The super-twisting controller on the linear surface.
+        Sta(SuperTwistingController<LinearSurface<T, M>, T>),
     }
+    state SpecControllerState
+}
+
+dispatched_state! {
     /// The state of a [`SpecAdaptive10`]: Ŵ, ε̂ and, with the bound
     /// estimator, ρ̂.
     SpecAdaptive10State {
@@ -295,14 +327,19 @@ dispatched_controller! {
 }
 
 dispatched_controller! {
-    /// The adaptive controller of eq. (25) with 25 nodes, with or without
+    [] [] N;
+    /// The adaptive controller of eq. (25) with 10 nodes, with or without
     /// the bound estimator of eq. (28), dispatched at run time.
-    SpecAdaptive25 {
+    SpecAdaptive10 {
         /// No bound estimator.
-        Plain(SpecAdaptive<T, 25, NoBoundEstimator>),
+        Plain(SpecAdaptive<T, 10, NoBoundEstimator>),
         /// With the bound estimator of eq. (28).
-        Bounded(SpecAdaptive<T, 25, SpecBoundEstimator<T>>),
+        Bounded(SpecAdaptive<T, 10, SpecBoundEstimator<T>>),
     }
+    state SpecAdaptive10State
+}
+
+dispatched_state! {
     /// The state of a [`SpecAdaptive25`]: Ŵ, ε̂ and, with the bound
     /// estimator, ρ̂.
     SpecAdaptive25State {
@@ -311,6 +348,19 @@ dispatched_controller! {
         /// With ρ̂ (eq. 28).
         Bounded(SpecAdaptiveState<T, 25, SVector<T, N>>),
     }
+}
+
+dispatched_controller! {
+    [] [] N;
+    /// The adaptive controller of eq. (25) with 25 nodes, with or without
+    /// the bound estimator of eq. (28), dispatched at run time.
+    SpecAdaptive25 {
+        /// No bound estimator.
+        Plain(SpecAdaptive<T, 25, NoBoundEstimator>),
+        /// With the bound estimator of eq. (28).
+        Bounded(SpecAdaptive<T, 25, SpecBoundEstimator<T>>),
+    }
+    state SpecAdaptive25State
 }
 
 /// The controller of a scenario file, built: one of the three run-time

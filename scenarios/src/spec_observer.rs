@@ -20,8 +20,6 @@ use dobc_observers::{
     UncertaintyDisturbanceEstimator,
 };
 
-use crate::build::N;
-
 /// The largest observer state [`SpecObserver`] holds: the largest of
 /// [`crate::SUPPORTED_EXOSYSTEM_STATES`].
 pub const MAX_SPEC_OBSERVER_STATES: usize = 5;
@@ -132,7 +130,7 @@ impl<T: Scalar> OdeState<T> for SpecObserverState<T> {
 /// An observer a scenario file names, dispatched at run time (see the
 /// module documentation).
 #[derive(Debug, Clone)]
-pub enum SpecObserver<T: Scalar> {
+pub enum SpecObserver<T: Scalar, const N: usize = 2> {
     /// No observer (d̂ ≡ 0).
     None(NoObserver),
     /// The NDO of eqs. (9)–(12) with p(x) = lᵀx.
@@ -172,14 +170,14 @@ macro_rules! each {
 
 /// The typed state of `_o` out of `s` (the observer fixes the type).
 #[inline(always)]
-fn typed<T: Scalar, O: DisturbanceObserver<T, N>>(_o: &O, s: &SpecObserverState<T>) -> O::State
+fn typed<T: Scalar, const N: usize, O: DisturbanceObserver<T, N>>(_o: &O, s: &SpecObserverState<T>) -> O::State
 where
     O::State: Slot<T>,
 {
     Slot::unpack(s)
 }
 
-impl<T: Scalar> DisturbanceObserver<T, N> for SpecObserver<T> {
+impl<T: Scalar, const N: usize> DisturbanceObserver<T, N> for SpecObserver<T, N> {
     type State = SpecObserverState<T>;
 
     // No observer's state is `()`, packed like the others by the macro.
@@ -197,7 +195,7 @@ impl<T: Scalar> DisturbanceObserver<T, N> for SpecObserver<T> {
         terms: &F,
         state: &Self::State,
     ) -> Result<Option<Estimate<T>>, EvalError> {
-        each!(self, o, o.estimate(t, x, terms, &typed(o, state)))
+        each!(self, o, o.estimate(t, x, terms, &typed::<T, N, _>(o, state)))
     }
 
     #[inline(always)]
@@ -212,7 +210,8 @@ impl<T: Scalar> DisturbanceObserver<T, N> for SpecObserver<T> {
         each!(
             self,
             o,
-            o.derivative(t, x, terms, &typed(o, state), u).map(|dz| dz.pack())
+            o.derivative(t, x, terms, &typed::<T, N, _>(o, state), u)
+                .map(|dz| dz.pack())
         )
     }
 
@@ -228,7 +227,7 @@ impl<T: Scalar> DisturbanceObserver<T, N> for SpecObserver<T> {
         each!(
             self,
             o,
-            o.sampled_update(t, period, x, terms, &typed(o, state), u)
+            o.sampled_update(t, period, x, terms, &typed::<T, N, _>(o, state), u)
                 .map(|z| z.pack())
         )
     }
@@ -241,7 +240,7 @@ impl<T: Scalar> DisturbanceObserver<T, N> for SpecObserver<T> {
         each!(
             self,
             o,
-            DisturbanceObserver::<T, N>::diagnostics(o, &typed(o, state), out)
+            DisturbanceObserver::<T, N>::diagnostics(o, &typed::<T, N, _>(o, state), out)
         )
     }
 }

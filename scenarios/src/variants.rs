@@ -1,7 +1,8 @@
-//! Built-in scenarios beyond the paper's controller: the surfaces, reaching
-//! laws and the super-twisting controller of method §10 on the paper's
-//! pendulum. They run, dump and verify by name like the canonical ones, but
-//! are not part of `reproduce` (whose records are the paper's).
+//! Built-in scenarios beyond the paper: the surfaces, reaching laws and the
+//! super-twisting controller of method §10 on the paper's pendulum, and the
+//! scenario of state size 3 (the arm, `arm_scenario.rs`). They run, dump,
+//! compare, sweep and verify by name like the canonical ones, but are not
+//! part of `reproduce` (whose records are the paper's).
 
 use crate::canonical::canonical_or_study;
 use crate::spec::*;
@@ -12,6 +13,7 @@ pub const VARIANT_NAMES: &[&str] = &[
     "pendulum-tracking-sta-no-ndo",
     "pendulum-ntsm",
     "pendulum-ism",
+    "arm-tracking",
 ];
 
 /// The super-twisting controller's gains on the pendulum: k1 = 3, k2 = 4.
@@ -82,6 +84,7 @@ pub fn variant(name: &str) -> Option<ScenarioSpec> {
             d_hat0: 1.5,
             ..base("pendulum-constant-disturbance")?
         },
+        "arm-tracking" => crate::arm_scenario::arm_tracking(name),
         _ => return None,
     };
     Some(s)

@@ -46,6 +46,12 @@ impl<T: Scalar> SpecPlant<T> {
                 })
                 .map_err(refused)?,
             ),
+            PlantSpec::Arm { .. } => {
+                return Err(DesignError::new(
+                    "plant.kind",
+                    "the paper's checks are for its two plants (pendulum, gyro); the arm is not among them",
+                ));
+            }
         })
     }
 }

@@ -21,7 +21,7 @@ pub(super) fn build<T: Scalar>(spec: &ControllerSpec) -> Result<BuiltController<
         return Err(other_kind("adaptive"));
     };
     let p = Eq14::of(spec)?;
-    let base = smc::<T>(c, p.eta, p.kappa, p.switching, p.min_gain)?;
+    let base = smc::<T, N>(c, p.eta, p.kappa, p.switching, p.min_gain)?;
     let k = adaptive::node_count(approximator)?;
     // One arm per entry of SUPPORTED_NODE_COUNTS.
     match k {

@@ -1,9 +1,8 @@
 //! `kind = "open_loop"`: u ≡ 0.
 
-use crate::spec_controller::SpecController;
-use dobc_core::{Scalar, ZeroInput};
+use dobc_core::ZeroInput;
 
 /// The open loop.
-pub(super) fn build<T: Scalar>() -> SpecController<T> {
-    SpecController::OpenLoop(ZeroInput)
+pub(super) fn build() -> ZeroInput {
+    ZeroInput
 }

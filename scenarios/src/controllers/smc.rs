@@ -1,19 +1,20 @@
 //! `kind = "smc"`: eq. (14) on the linear surface σ = cᵀe.
 
 use super::{err, other_kind};
-use crate::build::{N, switching, vector};
-use crate::spec_controller::SpecController;
+use crate::build::{switching, vector};
 use crate::{ControllerSpec, ScenarioError, SwitchingSpec};
 use dobc_controllers::{LinearSurface, ReachingLaw, SmcController, SmcGains};
 use dobc_core::{Scalar, lit};
 
 /// Eq. (14) on the linear surface.
-pub(super) fn build<T: Scalar>(spec: &ControllerSpec) -> Result<SpecController<T>, ScenarioError> {
+pub(super) fn build<T: Scalar, const N: usize>(
+    spec: &ControllerSpec,
+) -> Result<SmcController<LinearSurface<T, N>, ReachingLaw<T>, T>, ScenarioError> {
     let ControllerSpec::Smc { c, .. } = spec else {
         return Err(other_kind("smc"));
     };
     let p = Eq14::of(spec)?;
-    Ok(SpecController::Smc(linear(c, p.eta, p.kappa, p.switching, p.min_gain)?))
+    linear(c, p.eta, p.kappa, p.switching, p.min_gain)
 }
 
 /// The eq. (14) values shared by the kinds built on it (and eq. 25), read
@@ -81,14 +82,14 @@ pub(crate) fn gains<T: Scalar>(eta: f64, kappa: f64, min_gain: f64) -> Result<Sm
 
 /// The eq. (14) controller on the linear surface, with gains inside
 /// Theorem 1 (also the base of eq. 25).
-pub(crate) fn linear<T: Scalar>(
+pub(crate) fn linear<T: Scalar, const N: usize>(
     c: &[f64],
     eta: f64,
     kappa: f64,
     sw: &SwitchingSpec,
     min_gain: f64,
 ) -> Result<SmcController<LinearSurface<T, N>, ReachingLaw<T>, T>, ScenarioError> {
-    let surface = LinearSurface::new(vector::<T>("controller.c", c)?).map_err(err)?;
+    let surface = LinearSurface::new(vector::<T, N>("controller.c", c)?).map_err(err)?;
     Ok(SmcController::new(
         surface,
         switching::<T>("controller.switching", sw)?,

@@ -20,7 +20,7 @@ pub(super) const KIND: ObserverKind = ObserverKind {
 };
 
 /// The ESO of bandwidth ω0.
-pub(super) fn build<T: Scalar>(bandwidth: f64) -> Result<SpecObserver<T>, ScenarioError> {
+pub(super) fn build<T: Scalar, const N: usize>(bandwidth: f64) -> Result<SpecObserver<T, N>, ScenarioError> {
     Ok(SpecObserver::Eso(
         ExtendedStateObserver::new(lit(bandwidth)).map_err(err)?,
     ))

@@ -25,7 +25,7 @@ fn states(spec: &ObserverSpec) -> Option<usize> {
 
 /// The exosystem observer the spec describes (one arm per entry of
 /// [`SUPPORTED_EXOSYSTEM_STATES`]).
-pub(super) fn build<T: Scalar>(spec: &ObserverSpec) -> Result<SpecObserver<T>, ScenarioError> {
+pub(super) fn build<T: Scalar, const N: usize>(spec: &ObserverSpec) -> Result<SpecObserver<T, N>, ScenarioError> {
     let m = states(spec).unwrap_or(0);
     Ok(match m {
         2 => SpecObserver::Exosystem2(of::<T, 2>(spec)?),

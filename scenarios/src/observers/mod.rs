@@ -95,7 +95,9 @@ impl ObserverDesign {
 }
 
 /// The run-time dispatched observer of `spec` (one arm per kind).
-pub(crate) fn spec_observer<T: Scalar>(spec: &ObserverSpec) -> Result<SpecObserver<T>, ScenarioError> {
+pub(crate) fn spec_observer<T: Scalar, const N: usize>(
+    spec: &ObserverSpec,
+) -> Result<SpecObserver<T, N>, ScenarioError> {
     match spec {
         ObserverSpec::None => Ok(SpecObserver::None(dobc_observers::NoObserver)),
         ObserverSpec::Ndo { l } => Ok(SpecObserver::Ndo(ndo::build(l)?)),

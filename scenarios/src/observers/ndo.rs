@@ -1,7 +1,7 @@
 //! `kind = "ndo"`: the NDO of eqs. (9)–(12) with p(x) = lᵀx.
 
 use super::{ObserverDesign, ObserverKind, err};
-use crate::build::{N, vector};
+use crate::build::vector;
 use crate::{ObserverSpec, ScenarioError, ScenarioSpec};
 use dobc_core::Scalar;
 use dobc_observers::{LinearGain, Ndo};
@@ -17,8 +17,10 @@ pub(super) const KIND: ObserverKind = ObserverKind {
 };
 
 /// The NDO with p(x) = lᵀx.
-pub(crate) fn build<T: Scalar>(l: &[f64]) -> Result<Ndo<LinearGain<T, N>>, ScenarioError> {
-    Ok(Ndo::new(LinearGain::new(vector::<T>("observer.l", l)?).map_err(err)?))
+pub(crate) fn build<T: Scalar, const N: usize>(l: &[f64]) -> Result<Ndo<LinearGain<T, N>>, ScenarioError> {
+    Ok(Ndo::new(
+        LinearGain::new(vector::<T, N>("observer.l", l)?).map_err(err)?,
+    ))
 }
 
 /// p = λ xₙ: the scenario's own l if it has an NDO.

@@ -17,7 +17,7 @@ pub(super) const KIND: ObserverKind = ObserverKind {
 };
 
 /// The super-twisting estimator for the rate bound L.
-pub(super) fn build<T: Scalar>(rate_bound: f64) -> Result<SpecObserver<T>, ScenarioError> {
+pub(super) fn build<T: Scalar, const N: usize>(rate_bound: f64) -> Result<SpecObserver<T, N>, ScenarioError> {
     Ok(SpecObserver::Sto(
         SuperTwistingObserver::new(lit(rate_bound)).map_err(err)?,
     ))

@@ -21,7 +21,7 @@ pub(super) const KIND: ObserverKind = ObserverKind {
 };
 
 /// The UDE with filter time constant T.
-pub(super) fn build<T: Scalar>(time_constant: f64) -> Result<SpecObserver<T>, ScenarioError> {
+pub(super) fn build<T: Scalar, const N: usize>(time_constant: f64) -> Result<SpecObserver<T, N>, ScenarioError> {
     Ok(SpecObserver::Ude(
         UncertaintyDisturbanceEstimator::new(lit(time_constant)).map_err(err)?,
     ))

@@ -15,9 +15,10 @@
 //!    observer coupling |d̃| |l(Δf + g1Δu)| (see [`dobc_validation::theorem2`]).
 
 use super::theorem1::{VerifyError, VerifyOptions};
+use crate::run::{PaperVisitor, with_paper_loop};
 use crate::{
-    BasisKind, ControllerSpec, DisturbanceTerm, InputUncertaintySpec, IntegratorSpec, LoopVisitor, MatrixSpec, N,
-    NodesSpec, ScenarioSpec, SpecModelError, SwitchingSpec, with_closed_loop,
+    BasisKind, ControllerSpec, DisturbanceTerm, InputUncertaintySpec, IntegratorSpec, MatrixSpec, N, NodesSpec,
+    ScenarioSpec, SpecModelError, SwitchingSpec,
 };
 use dobc_approximators::{GaussianRbf, RbfLayout};
 use dobc_controllers::ReachingLaw;
@@ -330,10 +331,10 @@ fn visit_states<L, OS, CS>(
     }
 }
 
-impl LoopVisitor<Dual64> for Visit {
+impl PaperVisitor<Dual64> for Visit {
     type Output = Result<AdaptiveVerifyReport, VerifyError>;
 
-    fn visit<P, O, C, R>(
+    fn visit_paper<P, O, C, R>(
         self,
         lp: ClosedLoop<N, P, O, C, R>,
         initial: LoopState<Dual64, N, O::State, C::State>,
@@ -512,5 +513,5 @@ pub fn verify_adaptive_scenario(
         // A whole number <= MAX_STEPS (checked above): exact.
         steps: steps as usize,
     };
-    with_closed_loop::<Dual64, _>(&build, Visit { design })?
+    with_paper_loop::<Dual64, _>(&build, Visit { design }, "the Theorem 2 check (eq. 29)")?
 }

@@ -21,3 +21,34 @@ pub use super_twisting::{
     SuperTwistingCounterexample, SuperTwistingPoint, SuperTwistingVerifyReport, verify_super_twisting_scenario,
 };
 pub use theorem1::{RunCheck, VerifyError, VerifyOptions, VerifyReport, verify_scenario};
+
+use crate::ScenarioSpec;
+use std::any::Any;
+
+/// [`VerifyError::StateSize`] unless the plant of `spec` has `NS` states.
+fn check_state_size<const NS: usize>(spec: &ScenarioSpec) -> Result<(), VerifyError> {
+    let has = spec.plant.state_size();
+    if has == NS {
+        Ok(())
+    } else {
+        Err(VerifyError::StateSize {
+            name: spec.name.clone(),
+            asked: NS,
+            has,
+        })
+    }
+}
+
+/// A report `R` of the loop's `M` states as the report type `S` of the `NS`
+/// states the caller asked for. The runner builds the loop at the plant's
+/// state size, which [`check_state_size`] compared with `NS` first: `M` is
+/// `NS`, the two types are the same and the checked downcast succeeds (a
+/// mismatch would be the same [`VerifyError::StateSize`]).
+fn as_asked<const M: usize, const NS: usize, R: Any, S: Any>(name: &str, report: R) -> Result<S, VerifyError> {
+    let boxed: Box<dyn Any> = Box::new(report);
+    boxed.downcast::<S>().map(|b| *b).map_err(|_| VerifyError::StateSize {
+        name: name.to_string(),
+        asked: NS,
+        has: M,
+    })
+}

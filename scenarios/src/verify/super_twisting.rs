@@ -4,8 +4,7 @@
 
 use super::theorem1::{VerifyError, VerifyOptions};
 use crate::{
-    ControllerSpec, InputUncertaintySpec, IntegratorSpec, LoopVisitor, ModelErrorSpec, N, ScenarioSpec,
-    with_closed_loop,
+    ControllerSpec, InputUncertaintySpec, IntegratorSpec, LoopVisitor, ModelErrorSpec, ScenarioSpec, with_closed_loop,
 };
 use dobc_controllers::{LinearSurface, SuperTwistingController, SuperTwistingGains};
 use dobc_core::nalgebra::{SVector, Vector1};
@@ -26,23 +25,23 @@ use std::cell::RefCell;
 /// A searched point of a super-twisting loop: a [`LoopPoint`] (t, x, d̃)
 /// and the controller's integrator v.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SuperTwistingPoint {
+pub struct SuperTwistingPoint<const NS: usize = 2> {
     /// t, x and d̃.
-    pub point: LoopPoint<N>,
+    pub point: LoopPoint<NS>,
     /// v.
     pub v: f64,
 }
 
 /// A shrunk point where the super-twisting claim fails.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SuperTwistingCounterexample {
+pub struct SuperTwistingCounterexample<const NS: usize = 2> {
     /// The point.
-    pub at: SuperTwistingPoint,
+    pub at: SuperTwistingPoint<NS>,
     /// What fails there.
-    pub failure: Failure<N>,
+    pub failure: Failure<NS>,
 }
 
-impl std::fmt::Display for SuperTwistingCounterexample {
+impl<const NS: usize> std::fmt::Display for SuperTwistingCounterexample<NS> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let p = &self.at.point;
         write!(
@@ -70,7 +69,7 @@ impl std::fmt::Display for SuperTwistingCounterexample {
 
 /// What `dobc verify` reports for a super-twisting scenario.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SuperTwistingVerifyReport {
+pub struct SuperTwistingVerifyReport<const NS: usize = 2> {
     /// Scenario name.
     pub name: String,
     /// The claim checked.
@@ -78,22 +77,22 @@ pub struct SuperTwistingVerifyReport {
     /// The largest |d/dt(g d̃)| along the run (δ2 is 1.25 times it).
     pub run_perturbation: f64,
     /// V along the run.
-    pub trajectory: TrajectoryReport<N>,
+    pub trajectory: TrajectoryReport<NS>,
     /// The region searched (x, t, d̃) and the range of v, ±`v_range`.
-    pub region: Region<N>,
+    pub region: Region<NS>,
     /// The range of v searched.
     pub v_range: f64,
     /// Points searched.
     pub cases: u32,
     /// The tightest relative margin seen in the search, with its point.
-    pub tightest: Option<(f64, SuperTwistingPoint)>,
+    pub tightest: Option<(f64, SuperTwistingPoint<NS>)>,
     /// Points where |d/dt(g d̃)| > δ2 (not claimed there).
     pub unclaimed: u32,
     /// A shrunk counterexample, if the search found one.
-    pub counterexample: Option<SuperTwistingCounterexample>,
+    pub counterexample: Option<SuperTwistingCounterexample<NS>>,
 }
 
-impl SuperTwistingVerifyReport {
+impl<const NS: usize> SuperTwistingVerifyReport<NS> {
     /// True when the run completed, V never rose between steps beyond the
     /// integrator's tolerance, the bound held at every step of the run
     /// (V̇ ≤ −γV^{1/2}, exact) and at every searched point.
@@ -108,7 +107,7 @@ impl SuperTwistingVerifyReport {
     }
 }
 
-impl std::fmt::Display for SuperTwistingVerifyReport {
+impl<const NS: usize> std::fmt::Display for SuperTwistingVerifyReport<NS> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let c = &self.claim;
         let (k1, k2) = c.gains();
@@ -117,7 +116,7 @@ impl std::fmt::Display for SuperTwistingVerifyReport {
         writeln!(
             f,
             "claim:    {}",
-            <SuperTwistingClaim as LyapunovFunction<Dual64, LoopState<Dual64, N, (), (Vector1<Dual64>, ())>, N>>::describe(c)
+            <SuperTwistingClaim as LyapunovFunction<Dual64, LoopState<Dual64, NS, (), (Vector1<Dual64>, ())>, NS>>::describe(c)
         )?;
         writeln!(
             f,
@@ -191,9 +190,9 @@ impl std::fmt::Display for SuperTwistingVerifyReport {
     }
 }
 
-struct Visit<'a> {
+struct Visit<'a, const A: usize> {
     name: &'a str,
-    c: SVector<f64, N>,
+    c: &'a [f64],
     k1: f64,
     k2: f64,
     min_gain: f64,
@@ -202,22 +201,41 @@ struct Visit<'a> {
     options: VerifyOptions,
 }
 
-impl LoopVisitor<Dual64> for Visit<'_> {
-    type Output = Result<SuperTwistingVerifyReport, VerifyError>;
+impl<const A: usize> LoopVisitor<Dual64> for Visit<'_, A> {
+    type Output = Result<SuperTwistingVerifyReport<A>, VerifyError>;
 
-    fn visit<P, O, C, R>(
+    fn visit<const NS: usize, P, O, C, R>(
         self,
-        closed_loop: ClosedLoop<N, P, O, C, R>,
-        initial: LoopState<Dual64, N, O::State, C::State>,
+        closed_loop: ClosedLoop<NS, P, O, C, R>,
+        initial: LoopState<Dual64, NS, O::State, C::State>,
         settings: RunSettings<Dual64>,
     ) -> Self::Output
     where
-        P: TruePlant<Dual64, N>,
-        O: DisturbanceObserver<Dual64, N>,
-        C: Controller<Dual64, N>,
-        R: Reference<Dual64, N>,
+        P: TruePlant<Dual64, NS>,
+        O: DisturbanceObserver<Dual64, NS>,
+        C: Controller<Dual64, NS>,
+        R: Reference<Dual64, NS>,
     {
-        let surface = LinearSurface::new(to_vector::<Dual64, N>(&self.c))?;
+        let name = self.name;
+        super::as_asked::<NS, A, _, _>(name, self.verify(closed_loop, initial, settings)?)
+    }
+}
+
+impl<const A: usize> Visit<'_, A> {
+    fn verify<const NS: usize, P, O, C, R>(
+        self,
+        closed_loop: ClosedLoop<NS, P, O, C, R>,
+        initial: LoopState<Dual64, NS, O::State, C::State>,
+        settings: RunSettings<Dual64>,
+    ) -> Result<SuperTwistingVerifyReport<NS>, VerifyError>
+    where
+        P: TruePlant<Dual64, NS>,
+        O: DisturbanceObserver<Dual64, NS>,
+        C: Controller<Dual64, NS>,
+        R: Reference<Dual64, NS>,
+    {
+        let c = vector_from_slice::<NS>("controller.c", self.c)?;
+        let surface = LinearSurface::new(to_vector::<Dual64, NS>(&c))?;
         let gains = SuperTwistingGains::new(lit(self.k1), lit(self.k2))?.with_min_gain(lit(self.min_gain))?;
         let lp = ClosedLoop::new(
             closed_loop.plant,
@@ -227,14 +245,14 @@ impl LoopVisitor<Dual64> for Visit<'_> {
         );
         let y0 = lp.initial_state(initial.x, lit(self.d_hat0));
         // g = cᵀg2, constant for the built-in plants (g2 = e_n).
-        let g = lp.plant.nominal().terms(&initial.x).dot_g2(&to_vector(&self.c)).re;
+        let g = lp.plant.nominal().terms(&initial.x).dot_g2(&to_vector(&c)).re;
         let t_end = settings.t_end.re;
 
         // Pass 1: the perturbation ϱ = d/dt(g d̃) and the range of v along the run.
         let probe = SuperTwistingClaim::new(self.k1, self.k2, g, 0.0)?;
         let mut states = Vec::new();
         let mut keep =
-            |t: Dual64, s: &LoopState<Dual64, N, O::State, (Vector1<Dual64>, ())>, _: &LoopOutput<Dual64, N>| {
+            |t: Dual64, s: &LoopState<Dual64, NS, O::State, (Vector1<Dual64>, ())>, _: &LoopOutput<Dual64, NS>| {
                 states.push((t.re, s.clone()));
                 Ok(())
             };
@@ -255,14 +273,14 @@ impl LoopVisitor<Dual64> for Visit<'_> {
 
         // Pass 3: points around the run.
         let span = trajectory.x_max - trajectory.x_min;
-        let pad = span * 0.25 + SVector::<f64, N>::from_element(0.05);
+        let pad = span * 0.25 + SVector::<f64, NS>::from_element(0.05);
         let region = Region::new(trajectory.x_min - pad, trajectory.x_max + pad)?
             .with_time(t_end)?
             .with_observer_error(0.0, 1.25 * trajectory.max_abs_d_tilde + 0.1)?;
         let v_range = 1.25 * v_max + 0.5;
         let strategy =
             (loop_points(&region), interval(-v_range, v_range)).prop_map(|(point, v)| SuperTwistingPoint { point, v });
-        let evaluate = |at: &SuperTwistingPoint| -> Result<PointReport<N>, Failure<N>> {
+        let evaluate = |at: &SuperTwistingPoint<NS>| -> Result<PointReport<NS>, Failure<NS>> {
             let mut s = state_at(&lp, &at.point).map_err(Failure::Unevaluable)?;
             s.controller.0[0] = Dual64::new(at.v, 0.0);
             let report = check_state(&lp, &claim, at.point.t, &s, DEFAULT_RTOL).map_err(Failure::Unevaluable)?;
@@ -276,7 +294,7 @@ impl LoopVisitor<Dual64> for Visit<'_> {
         };
         let cases = self.options.cases;
         let mut runner = TestRunner::new(deterministic_config(cases, self.options.seed));
-        let tightest: RefCell<Option<(f64, SuperTwistingPoint)>> = RefCell::new(None);
+        let tightest: RefCell<Option<(f64, SuperTwistingPoint<NS>)>> = RefCell::new(None);
         let unclaimed = RefCell::new(0u32);
         let result = runner.run(&strategy, |at| match evaluate(&at) {
             Ok(report) => {
@@ -331,10 +349,13 @@ impl LoopVisitor<Dual64> for Visit<'_> {
 ///
 /// Scenarios with Δf or Δu, or with the adaptive integrator, are
 /// [`VerifyError::NotApplicable`].
-pub fn verify_super_twisting_scenario(
+///
+/// `NS` is the plant's state size, as for [`super::verify_scenario`].
+pub fn verify_super_twisting_scenario<const NS: usize>(
     spec: &ScenarioSpec,
     options: &VerifyOptions,
-) -> Result<SuperTwistingVerifyReport, VerifyError> {
+) -> Result<SuperTwistingVerifyReport<NS>, VerifyError> {
+    super::check_state_size::<NS>(spec)?;
     let not_applicable = |reason: &str| VerifyError::NotApplicable {
         name: spec.name.clone(),
         reason: reason.into(),
@@ -358,9 +379,12 @@ pub fn verify_super_twisting_scenario(
     }
     with_closed_loop::<Dual64, _>(
         &build,
-        Visit {
+        Visit::<NS> {
             name: &spec.name,
-            c: vector_from_slice::<N>("controller.c", c)?,
+            c: {
+                vector_from_slice::<NS>("controller.c", c)?;
+                c
+            },
             k1: options.k1.unwrap_or(*k1),
             k2: options.k2.unwrap_or(*k2),
             min_gain: *min_gain,

@@ -2,16 +2,15 @@
 //! pointwise search around it (what `dobc verify NAME` prints).
 
 use crate::{
-    ControllerSpec, DisturbanceTerm, InputUncertaintySpec, IntegratorSpec, LoopVisitor, ModelErrorSpec, N,
-    ScenarioError, ScenarioSpec, with_closed_loop,
+    ControllerSpec, DisturbanceTerm, InputUncertaintySpec, IntegratorSpec, LoopVisitor, ModelErrorSpec, ScenarioError,
+    ScenarioSpec, with_closed_loop,
 };
 use dobc_controllers::{LinearSurface, ReachingLaw, SmcController, SmcGains};
-use dobc_core::nalgebra::SVector;
 use dobc_core::{
     ClosedLoop, Controller, DigitalLoop, DisturbanceObserver, LoopState, ParameterError, Reference, RunSettings,
     ToScalar, TruePlant, lit,
 };
-use dobc_validation::strategies::{Region, to_vector};
+use dobc_validation::strategies::{Region, vector_from_slice};
 use dobc_validation::{
     DisturbanceClass, Dual64, LoopVerifyError, LoopVerifySettings, PointError, SampledTrajectoryReport,
     SampledTrajectorySettings, SearchFailed, SearchPassed, Theorem1, TrajectoryReport, check_sampled_trajectory,
@@ -76,6 +75,18 @@ pub enum VerifyError {
     /// A design check or fit failed (the W* fit of Theorem 2).
     #[error(transparent)]
     Design(#[from] dobc_validation::design::DesignError),
+    /// The report was asked for at another state size than the scenario's
+    /// plant has (`verify_scenario::<NS>`: 2 for the pendulum and the gyro,
+    /// 3 for the arm; [`crate::PlantSpec::state_size`]).
+    #[error("`{name}`: its plant has {has} states, and its report was asked for at {asked}")]
+    StateSize {
+        /// Scenario.
+        name: String,
+        /// The state size asked for.
+        asked: usize,
+        /// The plant's.
+        has: usize,
+    },
 }
 
 impl From<LoopVerifyError> for VerifyError {
@@ -90,14 +101,14 @@ impl From<LoopVerifyError> for VerifyError {
 /// V along the scenario's run: the continuous-time loop's check, or the
 /// sampled-data loop's (method §11).
 #[derive(Debug, Clone, PartialEq)]
-pub enum RunCheck {
+pub enum RunCheck<const NS: usize = 2> {
     /// The continuous-time loop ([`dobc_validation::check_trajectory`]).
-    Continuous(TrajectoryReport<N>),
+    Continuous(TrajectoryReport<NS>),
     /// The sampled-data loop ([`check_sampled_trajectory`]).
-    Sampled(SampledTrajectoryReport<N>),
+    Sampled(SampledTrajectoryReport<NS>),
 }
 
-impl RunCheck {
+impl<const NS: usize> RunCheck<NS> {
     /// True when the claim held along the run.
     pub fn holds(&self) -> bool {
         match self {
@@ -107,9 +118,9 @@ impl RunCheck {
     }
 }
 
-/// The outcome of verifying a scenario.
+/// The outcome of verifying a scenario of `NS` states.
 #[derive(Debug, Clone, PartialEq)]
-pub struct VerifyReport {
+pub struct VerifyReport<const NS: usize = 2> {
     /// Scenario name.
     pub name: String,
     /// The claim checked.
@@ -117,23 +128,23 @@ pub struct VerifyReport {
     /// The design checked (gains, and whether they lie inside Theorem 1).
     pub design: String,
     /// V along the scenario's run.
-    pub trajectory: RunCheck,
+    pub trajectory: RunCheck<NS>,
     /// The region searched pointwise (the run's bounding box, widened).
-    pub region: Region<N>,
+    pub region: Region<NS>,
     /// The pointwise search.
-    pub search: Result<SearchPassed<N>, SearchFailed<N>>,
+    pub search: Result<SearchPassed<NS>, SearchFailed<NS>>,
 }
 
-impl VerifyReport {
+impl<const NS: usize> VerifyReport<NS> {
     /// True when the claim held along the run and at every searched point.
     pub fn holds(&self) -> bool {
         self.trajectory.holds() && self.search.is_ok()
     }
 }
 
-struct Visit<'a> {
+struct Visit<'a, const NS: usize> {
     name: &'a str,
-    c: SVector<f64, N>,
+    c: &'a [f64],
     eta: f64,
     kappa: f64,
     switching: ReachingLaw<f64>,
@@ -145,20 +156,38 @@ struct Visit<'a> {
     options: VerifyOptions,
 }
 
-impl LoopVisitor<Dual64> for Visit<'_> {
-    type Output = Result<VerifyReport, VerifyError>;
+impl<const NS: usize> LoopVisitor<Dual64> for Visit<'_, NS> {
+    type Output = Result<VerifyReport<NS>, VerifyError>;
 
-    fn visit<P, O, C, R>(
+    fn visit<const M: usize, P, O, C, R>(
         self,
-        closed_loop: ClosedLoop<N, P, O, C, R>,
-        initial: LoopState<Dual64, N, O::State, C::State>,
+        closed_loop: ClosedLoop<M, P, O, C, R>,
+        initial: LoopState<Dual64, M, O::State, C::State>,
         settings: RunSettings<Dual64>,
     ) -> Self::Output
     where
-        P: TruePlant<Dual64, N>,
-        O: DisturbanceObserver<Dual64, N>,
-        C: Controller<Dual64, N>,
-        R: Reference<Dual64, N>,
+        P: TruePlant<Dual64, M>,
+        O: DisturbanceObserver<Dual64, M>,
+        C: Controller<Dual64, M>,
+        R: Reference<Dual64, M>,
+    {
+        let name = self.name;
+        super::as_asked::<M, NS, _, _>(name, self.verify(closed_loop, initial, settings)?)
+    }
+}
+
+impl<const NS: usize> Visit<'_, NS> {
+    fn verify<const M: usize, P, O, C, R>(
+        self,
+        closed_loop: ClosedLoop<M, P, O, C, R>,
+        initial: LoopState<Dual64, M, O::State, C::State>,
+        settings: RunSettings<Dual64>,
+    ) -> Result<VerifyReport<M>, VerifyError>
+    where
+        P: TruePlant<Dual64, M>,
+        O: DisturbanceObserver<Dual64, M>,
+        C: Controller<Dual64, M>,
+        R: Reference<Dual64, M>,
     {
         let inside = self.eta > 0.0 && self.kappa >= 0.25;
         let gains = if inside {
@@ -168,7 +197,7 @@ impl LoopVisitor<Dual64> for Visit<'_> {
         }
         .with_min_gain(lit(self.min_gain))?;
         let controller = SmcController::new(
-            LinearSurface::new(to_vector::<Dual64, N>(&self.c))?,
+            LinearSurface::new(vector_from_slice::<M>("controller.c", self.c)?.map(lit::<Dual64>))?,
             self.switching.to_scalar::<Dual64>()?,
             gains,
         );
@@ -221,8 +250,8 @@ impl LoopVisitor<Dual64> for Visit<'_> {
             name: self.name.to_string(),
             claim: <Theorem1<ReachingLaw<f64>> as dobc_validation::LyapunovFunction<
                 Dual64,
-                LoopState<Dual64, N, O::State, ()>,
-                N,
+                LoopState<Dual64, M, O::State, ()>,
+                M,
             >>::describe(&claim),
             design,
             trajectory,
@@ -243,7 +272,15 @@ impl LoopVisitor<Dual64> for Visit<'_> {
 /// Scenarios without a sliding-mode controller, or with Δf or Δu (Theorem 2's
 /// setting: adaptive scenarios go to [`super::verify_adaptive_scenario`]),
 /// are [`VerifyError::NotApplicable`].
-pub fn verify_scenario(spec: &ScenarioSpec, options: &VerifyOptions) -> Result<VerifyReport, VerifyError> {
+///
+/// `NS` is the plant's state size ([`crate::PlantSpec::state_size`]: 2 for
+/// the pendulum and the gyro, 3 for the arm); another is
+/// [`VerifyError::StateSize`].
+pub fn verify_scenario<const NS: usize>(
+    spec: &ScenarioSpec,
+    options: &VerifyOptions,
+) -> Result<VerifyReport<NS>, VerifyError> {
+    super::check_state_size::<NS>(spec)?;
     if options.cases == 0 {
         // Zero points would search nothing, and "no counterexample" among
         // them would read as the claim holding.
@@ -315,7 +352,7 @@ pub fn verify_scenario(spec: &ScenarioSpec, options: &VerifyOptions) -> Result<V
     let eta_used = options.eta.unwrap_or(*eta);
     let kappa_used = options.kappa.unwrap_or(*kappa);
     let sw: ReachingLaw<f64> = crate::reaching_law("controller.switching", switching)?;
-    let c_vec = dobc_validation::strategies::vector_from_slice::<N>("controller.c", c)?;
+    vector_from_slice::<NS>("controller.c", c)?;
     // The scenario builder checks the theorem's gains; the design under test
     // is built by the visitor, so hand the builder admissible ones.
     let mut build = spec.clone();
@@ -328,9 +365,9 @@ pub fn verify_scenario(spec: &ScenarioSpec, options: &VerifyOptions) -> Result<V
     }
     with_closed_loop::<Dual64, _>(
         &build,
-        Visit {
+        Visit::<NS> {
             name: &spec.name,
-            c: c_vec,
+            c,
             eta: eta_used,
             kappa: kappa_used,
             switching: sw,

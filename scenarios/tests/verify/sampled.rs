@@ -22,7 +22,7 @@ fn options() -> VerifyOptions {
 }
 
 fn sampled(spec: &ScenarioSpec, options: &VerifyOptions) -> SampledTrajectoryReport<2> {
-    match verify_scenario(spec, options).unwrap().trajectory {
+    match verify_scenario::<2>(spec, options).unwrap().trajectory {
         RunCheck::Sampled(r) => r,
         RunCheck::Continuous(_) => panic!("a sampled scenario was checked in continuous time"),
     }
@@ -102,7 +102,7 @@ fn noise_and_delay_make_no_claim() {
             ..SamplingSpec::with_period(1e-3)
         },
     ] {
-        let e = verify_scenario(&spec("pendulum-sign", s, 1.0), &options()).unwrap_err();
+        let e = verify_scenario::<2>(&spec("pendulum-sign", s, 1.0), &options()).unwrap_err();
         assert!(matches!(e, VerifyError::NotApplicable { .. }), "{e}");
     }
 }

@@ -9,7 +9,7 @@ use dobc_validation::Failure;
 #[test]
 fn the_scenario_gains_meet_the_condition_and_hold() {
     let spec = canonical("pendulum-tracking-sta").unwrap();
-    let report = verify_super_twisting_scenario(&spec, &VerifyOptions::default()).unwrap();
+    let report = verify_super_twisting_scenario::<2>(&spec, &VerifyOptions::default()).unwrap();
     println!("{report}");
     assert!(report.claim.conditions_hold());
     assert!(
@@ -24,7 +24,7 @@ fn the_scenario_gains_meet_the_condition_and_hold() {
     assert!(report.holds());
     // Without observer the perturbation is g ḋ, and the same gains hold.
     let spec = canonical("pendulum-tracking-sta-no-ndo").unwrap();
-    let report = verify_super_twisting_scenario(&spec, &VerifyOptions::default()).unwrap();
+    let report = verify_super_twisting_scenario::<2>(&spec, &VerifyOptions::default()).unwrap();
     assert!(report.holds(), "{report}");
 }
 
@@ -35,7 +35,7 @@ fn gains_below_the_condition_are_refuted_with_a_shrunk_counterexample() {
         k2: Some(0.5),
         ..VerifyOptions::default()
     };
-    let report = verify_super_twisting_scenario(&spec, &options).unwrap();
+    let report = verify_super_twisting_scenario::<2>(&spec, &options).unwrap();
     println!("{report}");
     assert!(!report.claim.conditions_hold());
     assert!(!report.holds());

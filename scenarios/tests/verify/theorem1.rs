@@ -25,13 +25,13 @@ fn canonical_constant_disturbance_scenario_verifies() {
         cases: 128,
         ..VerifyOptions::default()
     };
-    let r = verify_scenario(&spec, &options).unwrap();
+    let r = verify_scenario::<2>(&spec, &options).unwrap();
     assert!(r.holds(), "{r:?}");
     let broken = VerifyOptions {
         kappa: Some(0.1),
         ..options
     };
-    let r = verify_scenario(&spec, &broken).unwrap();
+    let r = verify_scenario::<2>(&spec, &broken).unwrap();
     assert!(!r.holds());
     // κ < 1/4 breaks the completing-the-square step (18)→(19): the search
     // must find V̇ above the bound, not abort or stop at an unevaluable point.

@@ -107,19 +107,24 @@ impl VaryRange {
 pub const PENDULUM_X0_HALF_WIDTH: [f64; 2] = [1.0, 1.0];
 /// Half-width of the default x(0) range of each gyro state (rad, rad/s).
 pub const GYRO_X0_HALF_WIDTH: [f64; 2] = [1.0, 1.0];
+/// Half-width of the default x(0) range of each state of the arm (x = (q,
+/// q̇, q̈)): q(0) ∈ [−0.5, 0.5] rad, q̇(0) ∈ [−1, 1] rad/s, q̈(0) ∈ [−1, 1]
+/// rad/s².
+pub const ARM_X0_HALF_WIDTH: [f64; 3] = [0.5, 1.0, 1.0];
 
 /// The ranges a sweep varies when no `--vary` is given:
 ///
 /// * x(0): each state symmetric about 0 — pendulum x1(0) ∈ [−1, 1] rad,
 ///   x2(0) ∈ [−1, 1] rad/s; gyro the same ([`PENDULUM_X0_HALF_WIDTH`],
-///   [`GYRO_X0_HALF_WIDTH`]);
+///   [`GYRO_X0_HALF_WIDTH`]); the arm [`ARM_X0_HALF_WIDTH`];
 /// * every term of the disturbance d: its amplitude (a constant's value, a
 ///   ramp's slope) from 0 to twice the scenario's (a term whose amplitude is 0 is left
 ///   alone).
 pub fn default_ranges(spec: &ScenarioSpec) -> Vec<VaryRange> {
-    let half = match spec.plant {
-        PlantSpec::Pendulum { .. } => PENDULUM_X0_HALF_WIDTH,
-        PlantSpec::Gyro { .. } => GYRO_X0_HALF_WIDTH,
+    let half: &[f64] = match spec.plant {
+        PlantSpec::Pendulum { .. } => &PENDULUM_X0_HALF_WIDTH,
+        PlantSpec::Gyro { .. } => &GYRO_X0_HALF_WIDTH,
+        PlantSpec::Arm { .. } => &ARM_X0_HALF_WIDTH,
     };
     let mut v: Vec<VaryRange> = (0..spec.x0.len())
         .map(|i| VaryRange {
