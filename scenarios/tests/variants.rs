@@ -18,7 +18,7 @@ fn total_variation(u: &[f64]) -> f64 {
 
 /// The final |x − x_d| each variant reaches at t = 30 s (RK4, h = 10⁻³),
 /// with where its bound comes from. Measured: sta 8.190e-7, sta without
-/// NDO 1.026e-6, ntsm 1.228e-5, ism 8.0e-20.
+/// NDO 1.026e-6, ntsm 1.228e-5, ism 8.0e-20, arm-tracking 4.41e-3.
 /// - super-twisting (k2 = 4): a second-order sliding mode discretised with
 ///   step h keeps σ within O(h²) (Levant 2003); k2 h² = 4e-6 bounds it, and
 ///   e follows σ through ė = −e + σ (c = [1, 1]) with gain 1.
@@ -27,11 +27,17 @@ fn total_variation(u: &[f64]) -> f64 {
 /// - ism: σ starts at 0 and d̃ decays as e^{−t}, so the error decays to
 ///   rounding (8.0e-20); 1e-15 is far above that and far below any
 ///   residue a broken compensation would leave.
-const VARIANT_FINAL_ERROR_BOUNDS: [(&str, f64); 4] = [
+/// - arm-tracking (measured 4.41e-3): inside the boundary layer σ follows
+///   the NDO's steady d̃ (amplitude 50·2/√404 = 4.975) through
+///   1/(s + η/φ + κ), so |σ| ≤ 4.975/300.25 = 0.01657; e = σ/(s + 2)² has
+///   gain 1/8 at ω = 2, ė and ë 2/8 and 4/8, so ‖(e, ė, ë)‖ ≤
+///   √21 · 0.01657/8 = 9.5e-3.
+const VARIANT_FINAL_ERROR_BOUNDS: [(&str, f64); 5] = [
     ("pendulum-tracking-sta", 4e-6),
     ("pendulum-tracking-sta-no-ndo", 4e-6),
     ("pendulum-ntsm", 1.6e-5),
     ("pendulum-ism", 1e-15),
+    ("arm-tracking", 9.5e-3),
 ];
 
 #[test]
