@@ -100,3 +100,17 @@ fn an_unknown_observer_is_a_usage_error_naming_every_registered_kind() {
         assert!(text.contains(k.name), "{}: {text}", k.name);
     }
 }
+
+#[test]
+fn an_unknown_controller_is_a_usage_error_naming_every_registered_design_rule() {
+    let (code, text) = compare(&["pendulum-tracking", "--controllers", "pid"]);
+    assert_eq!(code, 2, "{text}");
+    let rules: Vec<&str> = dobc_scenarios::CONTROLLER_KINDS
+        .iter()
+        .flat_map(|k| k.variants)
+        .map(|v| v.name)
+        .collect();
+    assert!(rules.contains(&"smc-sign") && rules.contains(&"ism"), "{rules:?}");
+    // `scenario`, then the registry's rules in its order.
+    assert!(text.contains(&format!("scenario, {}", rules.join(", "))), "{text}");
+}

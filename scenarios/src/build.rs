@@ -2,7 +2,6 @@
 
 use crate::ScenarioError;
 use crate::spec::*;
-use dobc_controllers::{Exponential, PowerRate, ReachingLaw, Saturation, Sign, Tanh};
 use dobc_core::nalgebra::SVector;
 use dobc_core::{
     ConstantReference, Disturbance, InputUncertainty, ModelError, ParameterError, Reference, ReferencePoint, Scalar,
@@ -289,22 +288,4 @@ impl<T: Scalar> Reference<T, N> for SpecReference<T> {
             SpecReference::Sinusoid(r) => r.at(t),
         }
     }
-}
-
-/// The switching or reaching law of the spec, naming `key` on a bad value.
-pub fn switching<T: Scalar>(key: &str, spec: &SwitchingSpec) -> Result<ReachingLaw<T>, ScenarioError> {
-    let err = |e| ScenarioError::parameter(key, e);
-    Ok(match *spec {
-        SwitchingSpec::Sign => ReachingLaw::Sign,
-        SwitchingSpec::Saturation { phi } => ReachingLaw::Saturation(Saturation::new(lit(phi)).map_err(err)?),
-        SwitchingSpec::Tanh { phi } => ReachingLaw::Tanh(Tanh::new(lit(phi)).map_err(err)?),
-        SwitchingSpec::PowerRate { alpha } => ReachingLaw::PowerRate(PowerRate::new(lit(alpha)).map_err(err)?),
-        SwitchingSpec::Exponential { k, phi: None } => {
-            ReachingLaw::ExponentialSign(Exponential::new(lit(k), Sign).map_err(err)?)
-        }
-        SwitchingSpec::Exponential { k, phi: Some(phi) } => {
-            let sat = Saturation::new(lit(phi)).map_err(err)?;
-            ReachingLaw::ExponentialSaturation(Exponential::new(lit(k), sat).map_err(err)?)
-        }
-    })
 }

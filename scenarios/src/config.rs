@@ -19,9 +19,9 @@
 //! ```
 
 use crate::{
-    BasisKind, ControllerSpec, DisturbanceTerm, InputUncertaintySpec, IntegratorSpec, MatrixSpec, ModelErrorSpec,
-    NodesSpec, OBSERVER_KINDS, ObserverSpec, PlantSpec, ReferenceSpec, RegressorSpec, ScenarioError, ScenarioSpec,
-    SwitchingSpec, observer_kind, validate,
+    BasisKind, CONTROLLER_KINDS, ControllerSpec, DisturbanceTerm, InputUncertaintySpec, IntegratorSpec, MatrixSpec,
+    ModelErrorSpec, NodesSpec, OBSERVER_KINDS, ObserverSpec, PlantSpec, ReferenceSpec, RegressorSpec, SWITCHING_KINDS,
+    ScenarioError, ScenarioSpec, SwitchingSpec, controller_kind, observer_kind, switching_kind, validate,
 };
 use dobc_io::check_record_name;
 use std::ops::Range;
@@ -84,7 +84,8 @@ const HEADER: &str = "\
 /// `(section, key, comment)`: the comment written after `key = …` in the
 /// table `[section]` (array indices dropped; "" is the top level), for the
 /// keys that name no enum variant ([`ENUM_KEYS`]) and are not an
-/// observer's (the observer registry holds those).
+/// observer's, a controller's or a switching law's (their registries hold
+/// those: [`OBSERVER_KINDS`], [`CONTROLLER_KINDS`], [`SWITCHING_KINDS`]).
 const COMMENTS: &[(&str, &str, &str)] = &[
     (
         "sampling",
@@ -151,102 +152,6 @@ const COMMENTS: &[(&str, &str, &str)] = &[
         "Delta u = a cos(t) x1^2 + b sin(t) x2^2: a",
     ),
     ("truth.input_uncertainty", "b", "b"),
-    (
-        "controller",
-        "k1",
-        "super-twisting gain k1 > 0 on |sigma|^(1/2) sign(sigma)",
-    ),
-    ("controller", "k2", "super-twisting integral gain k2 > 0"),
-    (
-        "controller",
-        "beta",
-        "terminal surface sigma = e1 + e2^(p/q) / beta: beta > 0",
-    ),
-    ("controller", "p", "odd whole number, q < p < 2q"),
-    ("controller", "q", "odd whole number"),
-    (
-        "controller",
-        "nominal_gains",
-        "integral surface: the nominal state feedback's gains",
-    ),
-    (
-        "controller",
-        "c",
-        "sliding surface sigma = c . e (eq. 2), Hurwitz, last entry 1",
-    ),
-    ("controller", "eta", "switching gain eta > 0 (units of the input)"),
-    ("controller", "kappa", "observer-error gain kappa >= 1/4 (Theorem 1)"),
-    (
-        "controller",
-        "min_gain",
-        "|c . g1(x)| below this is lost control authority",
-    ),
-    ("controller.switching", "alpha", "power-rate exponent, 0 < alpha < 1"),
-    (
-        "controller.switching",
-        "k",
-        "exponential reaching: proportional gain k > 0",
-    ),
-    (
-        "controller.switching",
-        "phi",
-        "boundary-layer width phi > 0 of sat(sigma/phi) or tanh(sigma/phi) (units of sigma)",
-    ),
-    ("controller.approximator.nodes", "count", "number of nodes K"),
-    ("controller.approximator.nodes", "from", "first centre coordinate"),
-    ("controller.approximator.nodes", "to", "last centre coordinate"),
-    ("controller.approximator.nodes", "width", "common Gaussian width b"),
-    (
-        "controller.approximator.nodes",
-        "per_axis",
-        "points per axis (K = per_axis^n)",
-    ),
-    ("controller.approximator.nodes", "lower", "lower corner of the grid"),
-    ("controller.approximator.nodes", "upper", "upper corner of the grid"),
-    (
-        "controller.approximator.nodes",
-        "centres",
-        "one centre (n coordinates) per node",
-    ),
-    ("controller.approximator.nodes", "widths", "one width per node"),
-    (
-        "controller.weight_law",
-        "max_norm",
-        "projection onto ||W_hat||_F <= max_norm",
-    ),
-    ("controller.weight_law", "leakage", "sigma-modification rate >= 0"),
-    (
-        "controller.weight_law",
-        "dead_zone",
-        "no learning while |sigma| < dead_zone",
-    ),
-    ("controller.weight_law.gamma", "scale", "Gamma = scale I"),
-    ("controller.weight_law.gamma", "values", "Gamma = diag(values)"),
-    (
-        "controller.weight_law.gamma",
-        "rows",
-        "Gamma, row by row (symmetric positive definite)",
-    ),
-    ("controller.error_law", "k", "adaptation rate k > 0 of eps_hat (eq. 27)"),
-    ("controller.error_law", "leakage", "sigma-modification rate >= 0"),
-    (
-        "controller.error_law",
-        "dead_zone",
-        "no learning while |sigma| < dead_zone",
-    ),
-    ("controller.bound_estimator", "leakage", "sigma-modification rate >= 0"),
-    (
-        "controller.bound_estimator",
-        "dead_zone",
-        "no learning while |sigma| < dead_zone",
-    ),
-    ("controller.bound_estimator.lambda", "scale", "Lambda = scale I"),
-    ("controller.bound_estimator.lambda", "values", "Lambda = diag(values)"),
-    (
-        "controller.bound_estimator.lambda",
-        "rows",
-        "Lambda, row by row (symmetric positive definite)",
-    ),
     ("reference", "state", "constant x_d = [x1d, x2d]"),
     (
         "reference",
@@ -330,14 +235,14 @@ const ENUM_KEYS: &[EnumKey] = &[
         key: "kind",
         prefix: "",
         accepted: || accepted_names::<ControllerSpec>(true),
-        note: |n| note_in(&[("smc", "(eq. 14)"), ("adaptive", "(eq. 25)")], n),
+        note: |n| controller_kind(n).map_or("", |k| k.kind_note),
     },
     EnumKey {
         section: "controller.switching",
         key: "kind",
         prefix: "",
         accepted: || accepted_names::<SwitchingSpec>(true),
-        note: |n| note_in(&[("saturation", "(eq. 40)")], n),
+        note: |n| switching_kind(n).map_or("", |k| k.kind_note),
     },
     EnumKey {
         section: "controller.approximator",
@@ -449,22 +354,37 @@ fn enum_comment(e: &EnumKey) -> String {
 }
 
 /// The comment after `key` in table `section`: an enum-valued key's list,
-/// an observer key's comment from its registry entry, or [`COMMENTS`].
+/// an observer's, switching law's or controller's key comment from its
+/// registry entry (a controller's sub-table keys by their dotted path
+/// below `controller`), or [`COMMENTS`].
 fn comment_for(section: &str, key: &str) -> Option<String> {
     if let Some(e) = ENUM_KEYS.iter().find(|e| e.section == section && e.key == key) {
         return Some(enum_comment(e));
     }
     if section == "observer" {
-        return OBSERVER_KINDS
-            .iter()
-            .flat_map(|k| k.keys)
-            .find(|(k, _)| *k == key)
-            .map(|(_, c)| c.to_string());
+        return registered(OBSERVER_KINDS.iter().flat_map(|k| k.keys), key);
+    }
+    if section == "controller.switching" {
+        return registered(SWITCHING_KINDS.iter().flat_map(|k| k.keys), key);
+    }
+    if section == "controller" {
+        return registered(CONTROLLER_KINDS.iter().flat_map(|k| k.keys), key);
+    }
+    if let Some(below) = section.strip_prefix("controller.") {
+        let path = format!("{below}.{key}");
+        return registered(CONTROLLER_KINDS.iter().flat_map(|k| k.keys), &path);
     }
     COMMENTS
         .iter()
         .find(|(s, k, _)| *s == section && *k == key)
         .map(|(_, _, c)| c.to_string())
+}
+
+/// The comment of `key` among a registry's `(key, comment)` pairs (the
+/// first entry that has it; the registries' tests check that every entry
+/// with a shared key gives it the same comment).
+fn registered<'a>(mut keys: impl Iterator<Item = &'a (&'static str, &'static str)>, key: &str) -> Option<String> {
+    keys.find(|(k, _)| *k == key).map(|(_, c)| c.to_string())
 }
 
 /// Adds [`HEADER`] and the comments ([`comment_for`]) to a TOML text
@@ -820,8 +740,6 @@ mod tests {
         // silent stale entry: every noted name is among the accepted ones.
         let noted = [
             ("plant", &["pendulum", "gyro"][..]),
-            ("controller", &["smc", "adaptive"]),
-            ("controller.switching", &["saturation"]),
             ("controller.approximator", &["gaussian"]),
             ("integrator", &["rk4", "dormand-prince45", "dop853"]),
         ];
@@ -843,6 +761,95 @@ mod tests {
         registry.sort();
         parser.sort();
         assert_eq!(registry, parser);
+    }
+
+    /// The registry's names and the parser's for the tagged enum `T`, both
+    /// sorted.
+    fn both_sorted<T: serde::de::DeserializeOwned>(registry: impl Iterator<Item = &'static str>) -> [Vec<String>; 2] {
+        let mut registry: Vec<String> = registry.map(str::to_string).collect();
+        let mut parser = accepted_names::<T>(true);
+        registry.sort();
+        parser.sort();
+        [registry, parser]
+    }
+
+    #[test]
+    fn the_controller_and_switching_kinds_are_the_parsers_and_the_registrys_alike() {
+        let [registry, parser] = both_sorted::<ControllerSpec>(CONTROLLER_KINDS.iter().map(|k| k.name));
+        assert_eq!(registry, parser);
+        let [registry, parser] = both_sorted::<SwitchingSpec>(SWITCHING_KINDS.iter().map(|k| k.name));
+        assert_eq!(registry, parser);
+        // The notes of the dumped `kind` comments are the registries'.
+        let comment = |section: &str| enum_comment(ENUM_KEYS.iter().find(|e| e.section == section).unwrap());
+        assert!(comment("controller").contains("\"smc\" (eq. 14)"));
+        assert!(comment("controller").contains("\"adaptive\" (eq. 25)"));
+        assert!(comment("controller.switching").contains("\"saturation\" (eq. 40)"));
+    }
+
+    #[test]
+    fn an_unknown_controller_or_switching_kind_names_every_registered_kind() {
+        let text = to_toml(&crate::canonical("pendulum-sat").unwrap()).unwrap();
+        let cases: [(&str, &str, Vec<&str>); 2] = [
+            (
+                "kind = \"smc\"",
+                "kind = \"pid\"",
+                CONTROLLER_KINDS.iter().map(|k| k.name).collect(),
+            ),
+            (
+                "kind = \"saturation\"",
+                "kind = \"satur\"",
+                SWITCHING_KINDS.iter().map(|k| k.name).collect(),
+            ),
+        ];
+        for (from, to, names) in cases {
+            let bad = text.replacen(from, to, 1);
+            assert_ne!(bad, text);
+            let err = from_toml(&bad).unwrap_err();
+            assert!(err.message.contains("unknown variant"), "{err}");
+            for n in names {
+                assert!(err.message.contains(&format!("`{n}`")), "{n}: {err}");
+            }
+        }
+    }
+
+    #[test]
+    fn controller_and_switching_keys_are_commented_from_the_registries() {
+        for k in CONTROLLER_KINDS {
+            for (path, comment) in k.keys {
+                // `weight_law.gamma.scale` is `scale` in `[controller.weight_law.gamma]`.
+                let (section, key) = match path.rsplit_once('.') {
+                    Some((below, key)) => (format!("controller.{below}"), key),
+                    None => ("controller".to_string(), *path),
+                };
+                assert_eq!(
+                    comment_for(&section, key).as_deref(),
+                    Some(*comment),
+                    "{}: {path}",
+                    k.name
+                );
+            }
+        }
+        for k in SWITCHING_KINDS {
+            for (key, comment) in k.keys {
+                assert_eq!(
+                    comment_for("controller.switching", key).as_deref(),
+                    Some(*comment),
+                    "{}",
+                    k.name
+                );
+            }
+        }
+        // The adaptive scenario writes every kind of sub-table: each of its
+        // value lines carries a comment.
+        let text = to_toml(&crate::canonical("pendulum-adaptive").unwrap()).unwrap();
+        let mut section = String::new();
+        for line in text.lines() {
+            if line.starts_with('[') {
+                section = line.trim_matches(|c| c == '[' || c == ']').to_string();
+            } else if section.starts_with("controller") && line.contains(" = ") && !line.starts_with('#') {
+                assert!(line.contains("  # "), "[{section}] {line}");
+            }
+        }
     }
 
     #[test]

@@ -25,15 +25,17 @@ mod spec_controller;
 mod spec_observer;
 mod spec_plant;
 mod summary;
+mod switching;
 mod variants;
 #[cfg(feature = "verify")]
 pub mod verify;
 
 pub use adaptive::{SUPPORTED_NODE_COUNTS, SpecApproximator};
-pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference, switching as reaching_law};
+pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference};
 pub use builtin::canonical;
 pub use canonical::{CANONICAL_NAMES, STUDY_NAMES, all_canonical};
 pub use config::{ConfigError, from_toml, load_toml_file, to_toml};
+pub use controllers::{CONTROLLER_KINDS, ControllerKind, ControllerVariant, SmcDesign, controller_kind};
 pub use dobc_io::{column_names, sampled_column_names};
 pub use error::{RunFailure, ScenarioError};
 pub use key_path::SpecEditor;
@@ -48,4 +50,5 @@ pub use spec_controller::{
 pub use spec_observer::{MAX_SPEC_OBSERVER_STATES, SpecObserver, SpecObserverState};
 pub use spec_plant::SpecPlant;
 pub use summary::Summary;
+pub use switching::{SWITCHING_KINDS, SwitchingKind, switching as reaching_law, switching_kind};
 pub use variants::VARIANT_NAMES;

@@ -283,7 +283,8 @@ fn one() -> f64 {
     1.0
 }
 
-/// The switching law s(σ).
+/// The switching law s(σ); each kind's registry entry (comments, builder)
+/// is in [`crate::SWITCHING_KINDS`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum SwitchingSpec {
@@ -315,7 +316,9 @@ pub enum SwitchingSpec {
     },
 }
 
-/// The controller.
+/// The controller (the surfaces are its kinds: the file format has no
+/// surface key); each kind's registry entry (comments, `dobc compare`
+/// design rules, builder) is in [`crate::CONTROLLER_KINDS`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
 #[allow(clippy::large_enum_variant)] // built once per run, never on the per-step path; no boxes in the data

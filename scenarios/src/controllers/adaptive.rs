@@ -3,7 +3,7 @@
 //! are built by `crate::adaptive`.
 
 use super::smc::Eq14;
-use super::{other_kind, smc};
+use super::{C, ControllerKind, ETA, KAPPA, MIN_GAIN, other_kind, smc};
 use crate::adaptive;
 use crate::build::N;
 use crate::spec_controller::{BuiltController, SpecAdaptive, SpecAdaptive10, SpecAdaptive25, SpecBoundEstimator};
@@ -12,6 +12,56 @@ use dobc_controllers::{
     InputBoundEstimator, LinearSurface, NoBoundEstimator, ReachingLaw, SmcController, SquaredStates,
 };
 use dobc_core::Scalar;
+
+pub(super) const KIND: ControllerKind = ControllerKind {
+    name: "adaptive",
+    label: "adaptive SMC",
+    summary: "the adaptive controller of eq. (25) with the laws of eqs. (26)-(28) (Theorem 2)",
+    kind_note: "(eq. 25)",
+    keys: &[
+        C,
+        ETA,
+        KAPPA,
+        MIN_GAIN,
+        ("approximator.nodes.count", "number of nodes K"),
+        ("approximator.nodes.from", "first centre coordinate"),
+        ("approximator.nodes.to", "last centre coordinate"),
+        ("approximator.nodes.width", "common Gaussian width b"),
+        ("approximator.nodes.per_axis", "points per axis (K = per_axis^n)"),
+        ("approximator.nodes.lower", "lower corner of the grid"),
+        ("approximator.nodes.upper", "upper corner of the grid"),
+        ("approximator.nodes.centres", "one centre (n coordinates) per node"),
+        ("approximator.nodes.widths", "one width per node"),
+        ("weight_law.max_norm", "projection onto ||W_hat||_F <= max_norm"),
+        ("weight_law.leakage", LEAKAGE),
+        ("weight_law.dead_zone", DEAD_ZONE),
+        ("weight_law.gamma.scale", "Gamma = scale I"),
+        ("weight_law.gamma.values", "Gamma = diag(values)"),
+        (
+            "weight_law.gamma.rows",
+            "Gamma, row by row (symmetric positive definite)",
+        ),
+        ("error_law.k", "adaptation rate k > 0 of eps_hat (eq. 27)"),
+        ("error_law.leakage", LEAKAGE),
+        ("error_law.dead_zone", DEAD_ZONE),
+        ("bound_estimator.leakage", LEAKAGE),
+        ("bound_estimator.dead_zone", DEAD_ZONE),
+        ("bound_estimator.lambda.scale", "Lambda = scale I"),
+        ("bound_estimator.lambda.values", "Lambda = diag(values)"),
+        (
+            "bound_estimator.lambda.rows",
+            "Lambda, row by row (symmetric positive definite)",
+        ),
+    ],
+    // Compare derives no eq. (25) design: its approximator and laws are
+    // the scenario's own (`dobc compare --controllers scenario`).
+    variants: &[],
+};
+
+/// The comment of each learning law's σ-modification rate.
+const LEAKAGE: &str = "sigma-modification rate >= 0";
+/// The comment of each learning law's dead zone.
+const DEAD_ZONE: &str = "no learning while |sigma| < dead_zone";
 
 /// Eq. (25) with the spec's node count (one of
 /// [`crate::SUPPORTED_NODE_COUNTS`]). The values are checked in the order

@@ -1,14 +1,42 @@
-//! The controller builders: one file per `[controller] kind` a scenario
-//! file can name (method §7), each turning its [`ControllerSpec`] variant
-//! into a run-time dispatched controller (the typed controller in its arm;
-//! [`BuiltController`] says which of the three enums). The comments of the controller keys stay in
-//! `config.rs`'s key table, shared by kinds that share keys.
+//! The controller registry: one entry per `[controller] kind` a scenario
+//! file can name (method §7, §10.2–10.4), each defined in its own file of
+//! this folder.
 //!
-//! To add a controller: a variant of [`ControllerSpec`], a file here with
-//! its builder and its arm in [`spec_controller`], and its variant (and
-//! its state's) in one of the enums of `spec_controller.rs`.
+//! An entry ([`ControllerKind`]) holds what the scenario layer and the
+//! tools need to know of the kind beyond its file format (the variant of
+//! [`ControllerSpec`], whose serde name is the entry's
+//! [`ControllerKind::name`]): its label and one-line summary, the note
+//! after its name in the dumped `kind` comment, the comments of its keys
+//! for `--dump-config` (those of its sub-tables too, by dotted path), and
+//! its **design rules** for `dobc compare` ([`ControllerVariant`]: the
+//! variants of the kind that compare can run, each rewriting
+//! `spec.controller` from the scenario's [`SmcDesign`]). Every list of
+//! controllers derives from [`CONTROLLER_KINDS`]: the dumped file's
+//! comments, compare's controller variants (`scenario`, then every entry's
+//! variants in registry order), the CLI's `--controllers` help, and the
+//! names an unknown kind's error lists (serde's list of the variants, which
+//! a test checks against the registry). `dobc compare` runs no controller
+//! variant unless one is named (its default is the scenario's own
+//! controller), so an entry has no "compared by default" flag.
+//!
+//! **The surfaces are controller kinds.** The file format has no surface
+//! key of its own: the linear surface σ = cᵀe (eq. 2) is `smc` (eq. 14) and
+//! the base of `sta` and `adaptive`, the integral surface is `ism`, the
+//! nonsingular terminal surface is `ntsm`. So the surface registry is this
+//! one. The switching laws have theirs, [`crate::SWITCHING_KINDS`].
+//!
+//! The typed builders are in the same files; [`spec_controller`] routes
+//! every kind to a run-time dispatched controller ([`BuiltController`]
+//! says which of the three enums).
+//!
+//! To add a controller: a variant of [`ControllerSpec`] (serde needs the
+//! tagged enum; a test checks it against the registry), a file here with
+//! its entry (keys, design rules) and builder, its line in
+//! [`CONTROLLER_KINDS`] and its arm in [`spec_controller`], and its variant
+//! (and its state's) in one of the enums of `spec_controller.rs`.
 
 mod adaptive;
+mod design;
 mod ism;
 mod ntsm;
 mod open_loop;
@@ -16,10 +44,74 @@ mod smc;
 mod sta;
 
 use crate::spec_controller::BuiltController;
-use crate::{ControllerSpec, ScenarioError};
+use crate::{ControllerSpec, ObserverDesign, ScenarioError, ScenarioSpec};
 use dobc_core::Scalar;
 
+pub use design::SmcDesign;
 pub(crate) use smc::{gains as smc_gains, linear as smc};
+
+/// One controller kind of the scenario files (see the module
+/// documentation).
+#[derive(Debug, Clone, Copy)]
+pub struct ControllerKind {
+    /// The `kind` in the `[controller]` table: the serde name of its
+    /// [`ControllerSpec`] variant.
+    pub name: &'static str,
+    /// Its name in prose and legends.
+    pub label: &'static str,
+    /// One line on what it is.
+    pub summary: &'static str,
+    /// A note after its name in the dumped `kind` comment ("" for none).
+    pub kind_note: &'static str,
+    /// `(key, comment)` for each key of its `[controller]` table, written
+    /// after `key = …` by `--dump-config`; a key of a sub-table by its
+    /// dotted path below `controller` (`weight_law.leakage`). A key shared
+    /// by several kinds has one comment (a test checks). The switching
+    /// law's keys are its own registry's.
+    pub keys: &'static [(&'static str, &'static str)],
+    /// Its variants in `dobc compare` (none: compare does not run it).
+    pub variants: &'static [ControllerVariant],
+}
+
+/// One controller variant of `dobc compare`: a design rule of its kind.
+#[derive(Debug, Clone, Copy)]
+pub struct ControllerVariant {
+    /// The name on the command line and in file names.
+    pub name: &'static str,
+    /// Legend text in the figures.
+    pub label: &'static str,
+    /// One line on what it is (`dobc compare` output).
+    pub summary: &'static str,
+    /// Its design rule: rewrites `spec.controller` to this kind with gains
+    /// derived from the scenario's [`SmcDesign`] (the observer design is
+    /// not used; the signature is the one every compare variant shares),
+    /// and returns them in words; `Err` (why) when it does not fit the
+    /// scenario.
+    pub design: fn(&mut ScenarioSpec, &ObserverDesign) -> Result<String, String>,
+}
+
+/// Every controller kind, in the order `dobc compare` lists their
+/// variants.
+pub const CONTROLLER_KINDS: &[ControllerKind] = &[
+    open_loop::KIND,
+    smc::KIND,
+    sta::KIND,
+    ntsm::KIND,
+    ism::KIND,
+    adaptive::KIND,
+];
+
+/// The entry named `name`, if any.
+pub fn controller_kind(name: &str) -> Option<&'static ControllerKind> {
+    CONTROLLER_KINDS.iter().find(|k| k.name == name)
+}
+
+/// The keys of eq. (14) shared by the kinds built on it, and the surface
+/// coefficients shared by the kinds on the linear surface.
+const C: (&str, &str) = ("c", "sliding surface sigma = c . e (eq. 2), Hurwitz, last entry 1");
+const ETA: (&str, &str) = ("eta", "switching gain eta > 0 (units of the input)");
+const KAPPA: (&str, &str) = ("kappa", "observer-error gain kappa >= 1/4 (Theorem 1)");
+const MIN_GAIN: (&str, &str) = ("min_gain", "|c . g1(x)| below this is lost control authority");
 
 /// The run-time dispatched controller of `spec` (one arm per kind).
 pub(crate) fn spec_controller<T: Scalar>(spec: &ControllerSpec) -> Result<BuiltController<T>, ScenarioError> {
@@ -43,4 +135,111 @@ fn err(e: dobc_core::ParameterError) -> ScenarioError {
 /// [`spec_controller`] hands each its own).
 fn other_kind(kind: &str) -> ScenarioError {
     ScenarioError::invalid("controller.kind", format!("not the {kind} controller"))
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    #[test]
+    fn names_are_unique_and_keys_are_commented_once() {
+        let mut names: Vec<_> = CONTROLLER_KINDS.iter().map(|k| k.name).collect();
+        let variants: Vec<_> = CONTROLLER_KINDS
+            .iter()
+            .flat_map(|k| k.variants)
+            .map(|v| v.name)
+            .collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), CONTROLLER_KINDS.len());
+        let mut unique = variants.clone();
+        unique.sort_unstable();
+        unique.dedup();
+        assert_eq!(unique.len(), variants.len(), "{variants:?}");
+        assert!(
+            !variants.contains(&"scenario"),
+            "compare's own name for the kept controller"
+        );
+        // The dumped comment of a key is the first entry's that has it: a
+        // key shared by several kinds must carry the same comment in each.
+        for k in CONTROLLER_KINDS {
+            for (key, comment) in k.keys {
+                let first = CONTROLLER_KINDS.iter().flat_map(|k| k.keys).find(|(k, _)| k == key);
+                assert_eq!(first.map(|(_, c)| c), Some(comment), "{}.{key}", k.name);
+            }
+            let mut keys: Vec<_> = k.keys.iter().map(|(key, _)| *key).collect();
+            keys.sort_unstable();
+            keys.dedup();
+            assert_eq!(keys.len(), k.keys.len(), "{}", k.name);
+        }
+    }
+
+    /// The dotted paths of the plain values below `table` (`kind` and the
+    /// switching law's table excluded).
+    fn value_keys(table: &toml::Table, prefix: &str, out: &mut Vec<String>) {
+        for (key, value) in table {
+            let path = if prefix.is_empty() {
+                key.clone()
+            } else {
+                format!("{prefix}.{key}")
+            };
+            match value {
+                toml::Value::Table(inner) if key != "switching" => value_keys(inner, &path, out),
+                toml::Value::Table(_) => {}
+                _ if key == "kind" || key == "basis" => {}
+                _ => out.push(path),
+            }
+        }
+    }
+
+    #[test]
+    fn every_kind_round_trips_through_a_scenario_file_and_validates() {
+        // One scenario of every kind: the canonical ones, and (for a kind
+        // no canonical scenario uses) a compare variant's rewrite.
+        let mut seen = Vec::new();
+        let mut specs: Vec<ScenarioSpec> = crate::CANONICAL_NAMES
+            .iter()
+            .map(|n| crate::canonical(n).unwrap())
+            .collect();
+        let base = crate::canonical("pendulum-tracking").unwrap();
+        for v in CONTROLLER_KINDS.iter().flat_map(|k| k.variants) {
+            let mut spec = base.clone();
+            (v.design)(&mut spec, &ObserverDesign::of(&base)).unwrap();
+            specs.push(spec);
+        }
+        for spec in specs {
+            let table = toml::Value::try_from(&spec.controller).unwrap();
+            let name = table.get("kind").and_then(|v| v.as_str()).unwrap().to_string();
+            let kind = controller_kind(&name).unwrap();
+            // Every key the file writes for it is one its entry comments.
+            let mut keys = Vec::new();
+            value_keys(table.as_table().unwrap(), "", &mut keys);
+            for key in keys {
+                assert!(kind.keys.iter().any(|(k, _)| *k == key), "{name}: {key}");
+            }
+            let text = crate::to_toml(&spec).unwrap();
+            assert_eq!(crate::from_toml(&text).unwrap(), spec, "{name}");
+            crate::validate(&spec).unwrap();
+            seen.push(name);
+        }
+        for k in CONTROLLER_KINDS {
+            assert!(seen.iter().any(|n| n == k.name), "{}: no scenario of this kind", k.name);
+        }
+    }
+
+    #[test]
+    fn every_design_rule_writes_its_own_kind() {
+        let base = crate::canonical("pendulum-tracking").unwrap();
+        let design = ObserverDesign::of(&base);
+        for k in CONTROLLER_KINDS {
+            for v in k.variants {
+                let mut spec = base.clone();
+                (v.design)(&mut spec, &design).unwrap();
+                let table = toml::Value::try_from(&spec.controller).unwrap();
+                assert_eq!(table.get("kind").and_then(|v| v.as_str()), Some(k.name), "{}", v.name);
+                crate::validate(&spec).unwrap();
+            }
+        }
+    }
 }

@@ -1,7 +1,17 @@
-//! `kind = "open_loop"`: u ≡ 0.
+//! `kind = "open-loop"`: u ≡ 0.
 
+use super::ControllerKind;
 use crate::spec_controller::SpecController;
 use dobc_core::{Scalar, ZeroInput};
+
+pub(super) const KIND: ControllerKind = ControllerKind {
+    name: "open-loop",
+    label: "open loop",
+    summary: "no control (u = 0)",
+    kind_note: "",
+    keys: &[],
+    variants: &[],
+};
 
 /// The open loop.
 pub(super) fn build<T: Scalar>() -> SpecController<T> {

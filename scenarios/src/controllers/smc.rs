@@ -1,11 +1,52 @@
 //! `kind = "smc"`: eq. (14) on the linear surface σ = cᵀe.
 
-use super::{err, other_kind};
-use crate::build::{N, switching, vector};
+use super::{C, ControllerKind, ControllerVariant, ETA, KAPPA, MIN_GAIN, SmcDesign, err, other_kind};
+use crate::build::{N, vector};
 use crate::spec_controller::SpecController;
-use crate::{ControllerSpec, ScenarioError, SwitchingSpec};
+use crate::switching::switching;
+use crate::{ControllerSpec, ObserverDesign, ScenarioError, ScenarioSpec, SwitchingSpec};
 use dobc_controllers::{LinearSurface, ReachingLaw, SmcController, SmcGains};
 use dobc_core::{Scalar, lit};
+
+pub(super) const KIND: ControllerKind = ControllerKind {
+    name: "smc",
+    label: "SMC",
+    summary: "eq. (14) on the linear surface sigma = c^T e (eq. 2)",
+    kind_note: "(eq. 14)",
+    keys: &[C, ETA, KAPPA, MIN_GAIN],
+    variants: &[
+        ControllerVariant {
+            name: "smc-sign",
+            label: "SMC sign",
+            summary: "eq. (14) on sigma = c^T e, eta sign(sigma)",
+            design: sign,
+        },
+        ControllerVariant {
+            name: "smc-sat",
+            label: "SMC sat",
+            summary: "eq. (14), eta sat(sigma/phi) (eq. 40)",
+            design: sat,
+        },
+        ControllerVariant {
+            name: "smc-tanh",
+            label: "SMC tanh",
+            summary: "eq. (14), eta tanh(sigma/phi)",
+            design: tanh,
+        },
+        ControllerVariant {
+            name: "smc-power-rate",
+            label: "SMC power rate",
+            summary: "eq. (14), power-rate reaching eta |sigma|^(1/2) sign(sigma) (Gao & Hung 1993)",
+            design: power_rate,
+        },
+        ControllerVariant {
+            name: "smc-exponential",
+            label: "SMC exponential",
+            summary: "eq. (14), exponential reaching eta sat(sigma/phi) + 2 sigma (Gao & Hung 1993)",
+            design: exponential,
+        },
+    ],
+};
 
 /// Eq. (14) on the linear surface.
 pub(super) fn build<T: Scalar>(spec: &ControllerSpec) -> Result<SpecController<T>, ScenarioError> {
@@ -94,4 +135,47 @@ pub(crate) fn linear<T: Scalar>(
         switching::<T>("controller.switching", sw)?,
         gains::<T>(eta, kappa, min_gain)?,
     ))
+}
+
+/// Eq. (14) on the scenario's linear surface with its η, κ and authority
+/// threshold, and the switching law `switching`.
+fn with_switching(spec: &mut ScenarioSpec, switching: SwitchingSpec) -> Result<String, String> {
+    let d = SmcDesign::of(spec);
+    let text = format!("c = {:?}, eta = {}, {switching:?}", d.c, d.eta);
+    spec.controller = ControllerSpec::Smc {
+        c: d.c,
+        eta: d.eta,
+        kappa: d.kappa,
+        switching,
+        min_gain: d.min_gain,
+    };
+    Ok(text)
+}
+
+/// `smc-sign`: η sign σ.
+fn sign(spec: &mut ScenarioSpec, _d: &ObserverDesign) -> Result<String, String> {
+    with_switching(spec, SwitchingSpec::Sign)
+}
+
+/// `smc-sat`: η sat(σ/φ), the scenario's φ.
+fn sat(spec: &mut ScenarioSpec, _d: &ObserverDesign) -> Result<String, String> {
+    let phi = SmcDesign::of(spec).phi;
+    with_switching(spec, SwitchingSpec::Saturation { phi })
+}
+
+/// `smc-tanh`: η tanh(σ/φ), the scenario's φ.
+fn tanh(spec: &mut ScenarioSpec, _d: &ObserverDesign) -> Result<String, String> {
+    let phi = SmcDesign::of(spec).phi;
+    with_switching(spec, SwitchingSpec::Tanh { phi })
+}
+
+/// `smc-power-rate`: η|σ|^{1/2} sign σ.
+fn power_rate(spec: &mut ScenarioSpec, _d: &ObserverDesign) -> Result<String, String> {
+    with_switching(spec, SwitchingSpec::PowerRate { alpha: 0.5 })
+}
+
+/// `smc-exponential`: η sat(σ/φ) + 2σ, the scenario's φ.
+fn exponential(spec: &mut ScenarioSpec, _d: &ObserverDesign) -> Result<String, String> {
+    let phi = SmcDesign::of(spec).phi;
+    with_switching(spec, SwitchingSpec::Exponential { k: 2.0, phi: Some(phi) })
 }

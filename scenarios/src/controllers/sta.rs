@@ -1,11 +1,30 @@
 //! `kind = "sta"`: the super-twisting controller on the linear surface.
 
-use super::{err, other_kind};
+use super::{C, ControllerKind, ControllerVariant, MIN_GAIN, SmcDesign, err, other_kind};
 use crate::build::vector;
 use crate::spec_controller::SpecController;
-use crate::{ControllerSpec, ScenarioError};
+use crate::{ControllerSpec, ObserverDesign, ScenarioError, ScenarioSpec};
 use dobc_controllers::{LinearSurface, SuperTwistingController, SuperTwistingGains};
 use dobc_core::{Scalar, lit};
+
+pub(super) const KIND: ControllerKind = ControllerKind {
+    name: "sta",
+    label: "super-twisting",
+    summary: "super-twisting controller (Levant 1993) on sigma = c^T e",
+    kind_note: "",
+    keys: &[
+        C,
+        ("k1", "super-twisting gain k1 > 0 on |sigma|^(1/2) sign(sigma)"),
+        ("k2", "super-twisting integral gain k2 > 0"),
+        MIN_GAIN,
+    ],
+    variants: &[ControllerVariant {
+        name: "sta",
+        label: "super-twisting",
+        summary: "super-twisting controller (Levant 1993), k1 = 3, k2 = 4",
+        design,
+    }],
+};
 
 /// The super-twisting controller with gains k1, k2.
 pub(super) fn build<T: Scalar>(spec: &ControllerSpec) -> Result<SpecController<T>, ScenarioError> {
@@ -17,4 +36,18 @@ pub(super) fn build<T: Scalar>(spec: &ControllerSpec) -> Result<SpecController<T
         .and_then(|g| g.with_min_gain(lit(*min_gain)))
         .map_err(err)?;
     Ok(SpecController::Sta(SuperTwistingController::new(surface, gains)))
+}
+
+/// `sta`: the scenario's surface c, k1 = 3, k2 = 4 (the gains `dobc verify
+/// pendulum-tracking-sta` checks).
+fn design(spec: &mut ScenarioSpec, _d: &ObserverDesign) -> Result<String, String> {
+    let d = SmcDesign::of(spec);
+    let text = format!("c = {:?}, k1 = 3, k2 = 4", d.c);
+    spec.controller = ControllerSpec::Sta {
+        c: d.c,
+        k1: 3.0,
+        k2: 4.0,
+        min_gain: d.min_gain,
+    };
+    Ok(text)
 }

@@ -60,7 +60,7 @@ use super::study::{CompareError, CompareRow, io, rows_markdown, score_run};
 use crate::metrics::EstimateTarget;
 use crate::run::{LoopRun, LoopRunEnd};
 use dobc_io::RowSink;
-use dobc_scenarios::{ControllerSpec, ScenarioError, ScenarioSpec, SwitchingSpec};
+use dobc_scenarios::{ScenarioError, ScenarioSpec};
 use serde::Serialize;
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -102,10 +102,12 @@ pub const OBSERVERS: &[Variant] = &{
     out
 };
 
-/// The controller variants, by name. `scenario` keeps the scenario's own
-/// controller; every other entry rewrites `spec.controller` with the
-/// scenario's surface coefficients c, reaching gain η, κ, layer width φ and
-/// authority threshold when it has an eq. (14) or eq. (25) controller
+/// The controller variants, by name: `scenario` keeps the scenario's own
+/// controller, then one per design rule of the controller registry
+/// [`dobc_scenarios::CONTROLLER_KINDS`] (its entries' variants, in
+/// registry order), whose rule is the variant's rewrite. Every rule reads
+/// the scenario's surface coefficients c, reaching gain η, κ, layer width φ
+/// and authority threshold when it has an eq. (14) or eq. (25) controller
 /// (otherwise c = [1, 1], η = 1, κ = 1/4, φ = 0.05; [`SmcDesign`]):
 ///
 /// | variant | controller |
@@ -119,210 +121,52 @@ pub const OBSERVERS: &[Variant] = &{
 /// | `ntsm` | eq. (14) on the nonsingular terminal surface (Feng, Yu & Man 2002), β = 2, p/q = 5/3, η sign s |
 /// | `ism` | eq. (14) on the integral surface (Utkin & Shi 1996) over c, nominal poles at −2, η sat(σ/φ) |
 ///
-/// To add one, add an entry.
-pub const CONTROLLERS: &[Variant] = &[
-    Variant {
-        name: "scenario",
-        label: "scenario's controller",
-        summary: "the scenario's own controller",
-        apply: keep_controller,
-    },
-    Variant {
-        name: "smc-sign",
-        label: "SMC sign",
-        summary: "eq. (14) on sigma = c^T e, eta sign(sigma)",
-        apply: smc_sign,
-    },
-    Variant {
-        name: "smc-sat",
-        label: "SMC sat",
-        summary: "eq. (14), eta sat(sigma/phi) (eq. 40)",
-        apply: smc_sat,
-    },
-    Variant {
-        name: "smc-tanh",
-        label: "SMC tanh",
-        summary: "eq. (14), eta tanh(sigma/phi)",
-        apply: smc_tanh,
-    },
-    Variant {
-        name: "smc-power-rate",
-        label: "SMC power rate",
-        summary: "eq. (14), power-rate reaching eta |sigma|^(1/2) sign(sigma) (Gao & Hung 1993)",
-        apply: smc_power_rate,
-    },
-    Variant {
-        name: "smc-exponential",
-        label: "SMC exponential",
-        summary: "eq. (14), exponential reaching eta sat(sigma/phi) + 2 sigma (Gao & Hung 1993)",
-        apply: smc_exponential,
-    },
-    Variant {
-        name: "sta",
-        label: "super-twisting",
-        summary: "super-twisting controller (Levant 1993), k1 = 3, k2 = 4",
-        apply: sta,
-    },
-    Variant {
-        name: "ntsm",
-        label: "NTSM",
-        summary: "eq. (14) on the nonsingular terminal surface (Feng, Yu & Man 2002), beta = 2, p/q = 5/3, sign",
-        apply: ntsm,
-    },
-    Variant {
-        name: "ism",
-        label: "ISM",
-        summary: "eq. (14) on the integral sliding surface (Utkin & Shi 1996), nominal poles at -2, sat",
-        apply: ism,
-    },
-];
-
-/// The sliding-mode design the controller variants share, read from the
-/// scenario's own eq. (14) or eq. (25) controller.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SmcDesign {
-    /// Surface coefficients c.
-    pub c: Vec<f64>,
-    /// η.
-    pub eta: f64,
-    /// κ.
-    pub kappa: f64,
-    /// φ of the scenario's sat(σ/φ) (0.05 otherwise).
-    pub phi: f64,
-    /// The authority threshold.
-    pub min_gain: f64,
-}
-
-impl SmcDesign {
-    /// The design of `spec` (defaults c = [1, …, 1], η = 1, κ = 1/4,
-    /// φ = 0.05, 1e-2 without an eq. (14)/(25) controller).
-    pub fn of(spec: &ScenarioSpec) -> Self {
-        let phi_of = |sw: &SwitchingSpec| match *sw {
-            SwitchingSpec::Saturation { phi } | SwitchingSpec::Tanh { phi } => phi,
-            _ => 0.05,
-        };
-        match &spec.controller {
-            ControllerSpec::Smc {
-                c,
-                eta,
-                kappa,
-                switching,
-                min_gain,
-            }
-            | ControllerSpec::Adaptive {
-                c,
-                eta,
-                kappa,
-                switching,
-                min_gain,
-                ..
-            } => Self {
-                c: c.clone(),
-                eta: *eta,
-                kappa: *kappa,
-                phi: phi_of(switching),
-                min_gain: *min_gain,
-            },
-            _ => Self {
-                c: vec![1.0; spec.x0.len()],
-                eta: 1.0,
-                kappa: 0.25,
-                phi: 0.05,
-                min_gain: 1e-2,
-            },
+/// To add one, add a design rule to its kind's registry entry.
+pub const CONTROLLERS: &[Variant] = &{
+    const KINDS: &[dobc_scenarios::ControllerKind] = dobc_scenarios::CONTROLLER_KINDS;
+    // `scenario` and every entry's variants.
+    const COUNT: usize = {
+        let mut n = 1;
+        let mut i = 0;
+        while i < KINDS.len() {
+            n += KINDS[i].variants.len();
+            i += 1;
         }
+        n
+    };
+    let mut out = [KEEP_CONTROLLER; COUNT];
+    let mut at = 1;
+    let mut i = 0;
+    while i < KINDS.len() {
+        let variants = KINDS[i].variants;
+        let mut j = 0;
+        while j < variants.len() {
+            out[at] = Variant {
+                name: variants[j].name,
+                label: variants[j].label,
+                summary: variants[j].summary,
+                apply: variants[j].design,
+            };
+            at += 1;
+            j += 1;
+        }
+        i += 1;
     }
-}
+    out
+};
 
-fn with_switching(spec: &mut ScenarioSpec, switching: SwitchingSpec) -> Result<String, String> {
-    let d = SmcDesign::of(spec);
-    let text = format!("c = {:?}, eta = {}, {switching:?}", d.c, d.eta);
-    spec.controller = ControllerSpec::Smc {
-        c: d.c,
-        eta: d.eta,
-        kappa: d.kappa,
-        switching,
-        min_gain: d.min_gain,
-    };
-    Ok(text)
-}
+/// The sliding-mode design the controller variants share (the controller
+/// registry's, [`dobc_scenarios::SmcDesign`]).
+pub use dobc_scenarios::SmcDesign;
 
-fn smc_sign(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
-    with_switching(spec, SwitchingSpec::Sign)
-}
-
-fn smc_sat(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
-    let phi = SmcDesign::of(spec).phi;
-    with_switching(spec, SwitchingSpec::Saturation { phi })
-}
-
-fn smc_tanh(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
-    let phi = SmcDesign::of(spec).phi;
-    with_switching(spec, SwitchingSpec::Tanh { phi })
-}
-
-fn smc_power_rate(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
-    with_switching(spec, SwitchingSpec::PowerRate { alpha: 0.5 })
-}
-
-fn smc_exponential(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
-    let phi = SmcDesign::of(spec).phi;
-    with_switching(spec, SwitchingSpec::Exponential { k: 2.0, phi: Some(phi) })
-}
-
-fn sta(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
-    let d = SmcDesign::of(spec);
-    let text = format!("c = {:?}, k1 = 3, k2 = 4", d.c);
-    spec.controller = ControllerSpec::Sta {
-        c: d.c,
-        k1: 3.0,
-        k2: 4.0,
-        min_gain: d.min_gain,
-    };
-    Ok(text)
-}
-
-fn ntsm(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
-    if spec.x0.len() != 2 {
-        return Err("the nonsingular terminal surface is for two states".into());
-    }
-    let d = SmcDesign::of(spec);
-    spec.controller = ControllerSpec::Ntsm {
-        beta: 2.0,
-        p: 5,
-        q: 3,
-        eta: d.eta,
-        kappa: d.kappa,
-        switching: SwitchingSpec::Sign,
-        min_gain: d.min_gain,
-    };
-    Ok(format!("beta = 2, p/q = 5/3, eta = {}, sign", d.eta))
-}
-
-fn ism(spec: &mut ScenarioSpec, _d: &Design) -> Result<String, String> {
-    let d = SmcDesign::of(spec);
-    let n = d.c.len();
-    // (s + 2)^n: k_{j+1} = binom(n, j) 2^(n − j).
-    let mut k = Vec::with_capacity(n);
-    let mut binom = 1.0_f64;
-    for j in 0..n {
-        k.push(binom * 2.0_f64.powi((n - j) as i32));
-        binom = binom * (n - j) as f64 / (j + 1) as f64;
-    }
-    let text = format!(
-        "c = {:?}, nominal gains {k:?} (poles at -2), eta = {}, sat(sigma/{})",
-        d.c, d.eta, d.phi
-    );
-    spec.controller = ControllerSpec::Ism {
-        c: d.c,
-        nominal_gains: k,
-        eta: d.eta,
-        kappa: d.kappa,
-        switching: SwitchingSpec::Saturation { phi: d.phi },
-        min_gain: d.min_gain,
-    };
-    Ok(text)
-}
+/// The controller kept as the scenario has it (the variant `scenario`, and
+/// the one run when no controller is named).
+const KEEP_CONTROLLER: Variant = Variant {
+    name: "scenario",
+    label: "scenario's controller",
+    summary: "the scenario's own controller",
+    apply: keep_controller,
+};
 
 /// The observer kept as the scenario has it (when only controllers are
 /// named).
@@ -566,6 +410,39 @@ mod tests {
         let kinds: Vec<_> = dobc_scenarios::OBSERVER_KINDS.iter().map(|k| k.name).collect();
         assert_eq!(names, kinds);
         assert!(names.contains(&"ude"));
+    }
+
+    #[test]
+    fn controllers_are_the_registrys_design_rules() {
+        let names: Vec<_> = CONTROLLERS.iter().map(|v| v.name).collect();
+        let mut rules = vec!["scenario"];
+        rules.extend(
+            dobc_scenarios::CONTROLLER_KINDS
+                .iter()
+                .flat_map(|k| k.variants)
+                .map(|v| v.name),
+        );
+        assert_eq!(names, rules);
+        // The list `dobc compare --help` has always shown, in its order.
+        assert_eq!(
+            names,
+            [
+                "scenario",
+                "smc-sign",
+                "smc-sat",
+                "smc-tanh",
+                "smc-power-rate",
+                "smc-exponential",
+                "sta",
+                "ntsm",
+                "ism"
+            ]
+        );
+        let err = resolve("controller", CONTROLLERS, &["pid".to_string()]).unwrap_err();
+        let CompareError::UnknownVariant { known, .. } = &err else {
+            panic!("{err}")
+        };
+        assert_eq!(known.split(", ").collect::<Vec<_>>(), names);
     }
 
     #[test]
