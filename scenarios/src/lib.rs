@@ -7,7 +7,11 @@
 //! ([`with_closed_loop`]) and runs it ([`run`]) into a [`dobc_io::RowSink`] with the
 //! columns of [method §8](dobc_core::method#8-the-run-record-csv-contract) — for example a [`dobc_io::CsvSink`]. Scenario files: a spec
 //! as TOML ([`to_toml`], [`from_toml`]), with errors naming key and line;
-//! one number set by its dotted key path ([`SpecEditor`]).
+//! one number set by its dotted key path ([`SpecEditor`]). The component
+//! kinds a file can name are registries, one file per kind with its
+//! builder, key comments and `dobc compare` design rules:
+//! [`OBSERVER_KINDS`], [`CONTROLLER_KINDS`] (the surfaces among them) and
+//! [`SWITCHING_KINDS`].
 
 mod adaptive;
 mod build;
