@@ -29,11 +29,17 @@
 //! every kind to a run-time dispatched controller ([`BuiltController`]
 //! says which of the three enums).
 //!
-//! To add a controller: a variant of [`ControllerSpec`] (serde needs the
-//! tagged enum; a test checks it against the registry), a file here with
-//! its entry (keys, design rules) and builder, its line in
-//! [`CONTROLLER_KINDS`] and its arm in [`spec_controller`], and its variant
-//! (and its state's) in one of the enums of `spec_controller.rs`.
+//! To add a controller: **one file here** (its entry: keys, design rules;
+//! its builder) and **its line in [`CONTROLLER_KINDS`]**. What remains
+//! outside the file, and why:
+//! - its variant of [`ControllerSpec`]: serde reads the file through the
+//!   tagged enum (a test checks the enum's names against the registry's);
+//! - its arm in [`spec_controller`]: the builders are generic over the
+//!   scalar, so a `const` entry cannot hold one as a function pointer;
+//! - its variant (and its state's) in one of the enums of
+//!   `spec_controller.rs`: the run-time dispatch, one enum per state size;
+//! - for a kind built on eq. (14), its arm in `smc::Eq14::of`.
+//!
 
 mod adaptive;
 mod design;

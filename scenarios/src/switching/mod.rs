@@ -15,10 +15,16 @@
 //! `dobc compare` names its laws through the `smc-…` controller variants
 //! of the controller registry ([`crate::CONTROLLER_KINDS`]).
 //!
-//! To add a switching law: a variant of [`dobc_controllers::ReachingLaw`]
-//! (dobc-controllers), a variant of [`SwitchingSpec`], a file here with its
-//! entry and builder, its line in [`SWITCHING_KINDS`] and its arm in
-//! [`switching`].
+//! To add a switching law: **one file here** (its entry and builder) and
+//! **its line in [`SWITCHING_KINDS`]**. What remains outside the file, and
+//! why:
+//! - its variant of [`dobc_controllers::ReachingLaw`] (dobc-controllers):
+//!   the law itself, dispatched by one branch per evaluation;
+//! - its variant of [`SwitchingSpec`]: serde reads the file through the
+//!   tagged enum (a test checks the enum's names against the registry's);
+//! - its arm in [`switching`]: the builders are generic over the scalar,
+//!   so a `const` entry cannot hold one as a function pointer.
+//!
 
 mod exponential;
 mod power_rate;
