@@ -7,7 +7,11 @@
 //! ([`with_closed_loop`]) and runs it ([`run`]) into a [`dobc_io::RowSink`] with the
 //! columns of [method §8](dobc_core::method#8-the-run-record-csv-contract) — for example a [`dobc_io::CsvSink`]. Scenario files: a spec
 //! as TOML ([`to_toml`], [`from_toml`]), with errors naming key and line;
-//! one number set by its dotted key path ([`SpecEditor`]).
+//! one number set by its dotted key path ([`SpecEditor`]). The component
+//! kinds a file can name are registries, one file per kind with its
+//! builder, key comments and `dobc compare` design rules:
+//! [`OBSERVER_KINDS`], [`CONTROLLER_KINDS`] (the surfaces among them) and
+//! [`SWITCHING_KINDS`].
 
 mod adaptive;
 mod arm_scenario;
@@ -26,15 +30,17 @@ mod spec_controller;
 mod spec_observer;
 mod spec_plant;
 mod summary;
+mod switching;
 mod variants;
 #[cfg(feature = "verify")]
 pub mod verify;
 
 pub use adaptive::{SUPPORTED_NODE_COUNTS, SpecApproximator};
-pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference, switching as reaching_law};
+pub use build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference};
 pub use builtin::canonical;
 pub use canonical::{CANONICAL_NAMES, STUDY_NAMES, all_canonical};
 pub use config::{ConfigError, from_toml, load_toml_file, to_toml};
+pub use controllers::{CONTROLLER_KINDS, ControllerKind, ControllerVariant, SmcDesign, controller_kind};
 pub use dobc_io::{column_names, sampled_column_names};
 pub use error::{RunFailure, ScenarioError};
 pub use key_path::SpecEditor;
@@ -49,4 +55,5 @@ pub use spec_controller::{
 pub use spec_observer::{MAX_SPEC_OBSERVER_STATES, SpecObserver, SpecObserverState};
 pub use spec_plant::SpecPlant;
 pub use summary::Summary;
+pub use switching::{SWITCHING_KINDS, SwitchingKind, switching as reaching_law, switching_kind};
 pub use variants::VARIANT_NAMES;
