@@ -32,7 +32,10 @@ fn short(dir: &Path, t_end: &str) -> PathBuf {
     let dump = dobc(dir, &["run", "arm-tracking", "--dump-config"]);
     assert!(dump.status.success(), "{}", text(&dump));
     let toml = String::from_utf8(dump.stdout).unwrap();
-    assert!(toml.contains("t_end = 30.0") && toml.contains("kind = \"arm\""), "{toml}");
+    assert!(
+        toml.contains("t_end = 30.0") && toml.contains("kind = \"arm\""),
+        "{toml}"
+    );
     let path = dir.join("arm.toml");
     std::fs::write(&path, toml.replace("t_end = 30.0", &format!("t_end = {t_end}"))).unwrap();
     path
@@ -49,7 +52,10 @@ fn runs_by_name_and_from_its_dumped_file_with_three_state_columns() {
     let a = std::fs::read_to_string(dir.join("a/arm-tracking.csv")).unwrap();
     assert_eq!(a, std::fs::read_to_string(dir.join("b/arm-tracking.csv")).unwrap());
     let header = a.lines().next().unwrap();
-    assert!(header.starts_with("t,x1,x2,x3,x1_ref,x2_ref,x3_ref,u,d,d_hat,sigma"), "{header}");
+    assert!(
+        header.starts_with("t,x1,x2,x3,x1_ref,x2_ref,x3_ref,u,d,d_hat,sigma"),
+        "{header}"
+    );
     // 2 s at h = 1e-3: x(0) and 2000 steps.
     assert_eq!(a.lines().count(), 1 + 2001);
 }
@@ -59,7 +65,11 @@ fn a_wrong_state_size_is_a_usage_error_naming_the_key() {
     let dir = temp_dir("bad");
     let o = dobc(&dir, &["run", "arm-tracking", "--x0", "0.1,0.2"]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
-    assert!(text(&o).contains("x0") && text(&o).contains("expected 3 values, got 2"), "{}", text(&o));
+    assert!(
+        text(&o).contains("x0") && text(&o).contains("expected 3 values, got 2"),
+        "{}",
+        text(&o)
+    );
 }
 
 #[test]
@@ -144,7 +154,16 @@ fn verifies_theorem_1_and_fails_it_outside_the_gains() {
     // default seed) finds a shrunk counterexample.
     let fails = dobc(
         &dir,
-        &["verify", "arm-tracking", "--cases", "256", "--t-end", "5", "--kappa", "0.1"],
+        &[
+            "verify",
+            "arm-tracking",
+            "--cases",
+            "256",
+            "--t-end",
+            "5",
+            "--kappa",
+            "0.1",
+        ],
     );
     assert_eq!(fails.status.code(), Some(1), "{}", text(&fails));
     assert!(text(&fails).contains("counterexample at"), "{}", text(&fails));

@@ -126,7 +126,10 @@ fn what_the_runner_does_not_build_for_three_states_names_its_key() {
     };
     let (key, message) = invalid_key(dobc_scenarios::validate(&spec).unwrap_err());
     assert_eq!(key, "controller.kind");
-    assert!(message.contains("second-order") && message.contains("3 states"), "{message}");
+    assert!(
+        message.contains("second-order") && message.contains("3 states"),
+        "{message}"
+    );
 
     // The adaptive controller is compiled for the 2-state plants only.
     let mut spec = arm();

@@ -29,9 +29,10 @@ fn total_variation(u: &[f64]) -> f64 {
 ///   residue a broken compensation would leave.
 /// - arm-tracking (measured 4.41e-3): inside the boundary layer σ follows
 ///   the NDO's steady d̃ (amplitude 50·2/√404 = 4.975) through
-///   1/(s + η/φ + κ), so |σ| ≤ 4.975/300.25 = 0.01657; e = σ/(s + 2)² has
+///   1/(s + a), a = η/φ + κ/λ = 300.0125 (method §6.1), so |σ| ≤
+///   4.975/300.01 = 0.01658; e = σ/(s + 2)² has
 ///   gain 1/8 at ω = 2, ė and ë 2/8 and 4/8, so ‖(e, ė, ë)‖ ≤
-///   √21 · 0.01657/8 = 9.5e-3.
+///   √21 · 0.01658/8 = 9.5e-3.
 const VARIANT_FINAL_ERROR_BOUNDS: [(&str, f64); 5] = [
     ("pendulum-tracking-sta", 4e-6),
     ("pendulum-tracking-sta-no-ndo", 4e-6),

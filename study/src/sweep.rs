@@ -42,8 +42,8 @@ mod shard;
 mod write;
 
 pub use definition::{
-    DEFAULT_RANK_BY, DEFAULT_SWEEP_MAX_STEPS, GYRO_X0_HALF_WIDTH, METRICS, MetricColumn, PENDULUM_X0_HALF_WIDTH,
-    ScenarioSource, SweepDefinition, SweepPlan, VaryRange, default_ranges,
+    ARM_X0_HALF_WIDTH, DEFAULT_RANK_BY, DEFAULT_SWEEP_MAX_STEPS, GYRO_X0_HALF_WIDTH, METRICS, MetricColumn,
+    PENDULUM_X0_HALF_WIDTH, ScenarioSource, SweepDefinition, SweepPlan, VaryRange, default_ranges,
 };
 pub use error::SweepError;
 pub use loop_sweep::LoopSweep;
