@@ -188,7 +188,7 @@ pub fn main(args: &RunArgs, out: &mut Out) -> Result<(), Failure> {
     let file = AtomicFile::create(&path).map_err(|e| io("create", e))?;
     let max_rows = args.max_steps / args.record_every + 2;
     let mut sink = RecordSink::new(file, spec.t_end, max_rows, &spec.name);
-    let result = dobc_scenarios::run::<f64, _>(&spec, record_every, &mut sink);
+    let result = dobc_scenarios::run(&spec, record_every, &mut sink);
     let rows = sink.rows;
     // A failed write ends the run with a recorder error: that is an I/O
     // error, not a failed run, and nothing is committed.

@@ -107,7 +107,7 @@ pub mod prelude {
         ConstantDisturbance, FnDisturbance, Gyro, InvertedPendulum, Ramp, SineOfStateProduct, SingleLinkArm, Sinusoid,
         Sum, ZeroDisturbance,
     };
-    pub use dobc_study::compare::{Study, StudyReport, StudySettings};
+    pub use dobc_study::compare::{Study, StudyReport, StudySettings, Units};
     pub use dobc_study::sweep::{LoopSweep, SampleOutcome, Shard, VaryRange};
     pub use dobc_study::{EstimateTarget, LoopRun, Metrics, MetricsSink, Outcome, TypedLoop};
     #[cfg(feature = "verify")]

@@ -173,7 +173,7 @@ fn a_longer_run_allocates_no_more() {
     let run = |t_end: f64| {
         measure(|| {
             let mut sink = CsvSink::new(std::io::sink());
-            dobc_scenarios::run::<f64, _>(&spec(t_end), 1, &mut sink).unwrap();
+            dobc_scenarios::run(&spec(t_end), 1, &mut sink).unwrap();
         })
         .count_total
     };

@@ -257,7 +257,7 @@ fn run_one(spec: &ScenarioSpec, out: &Path) -> Result<(ScenarioReport, Trace), R
             b: figures::trace_for(spec),
         },
     };
-    let result = dobc_scenarios::run::<f64, _>(spec, 1, &mut sink);
+    let result = dobc_scenarios::run(spec, 1, &mut sink);
     let Tee {
         a: csv_sink,
         b: Tee {

@@ -95,7 +95,7 @@ pub fn tradeoff_table() -> Result<String, ScenarioError> {
                 let spec = cell_spec(period, noise, gain)
                     .ok_or_else(|| ScenarioError::invalid("name", "pendulum-tracking is not canonical"))?;
                 let mut rms = Rms::default();
-                dobc_scenarios::run::<f64, _>(&spec, 1, &mut rms)?;
+                dobc_scenarios::run(&spec, 1, &mut rms)?;
                 let n = rms.n.max(1) as f64;
                 out.push_str(&format!(" {:.3e} | {:.3e} |", (rms.e2 / n).sqrt(), (rms.d2 / n).sqrt()));
             }

@@ -74,7 +74,7 @@ fn one_figure_renders_to_valid_png_and_svg() {
         ..canonical("pendulum-sat").unwrap()
     };
     let mut trace = figures::trace_for(&spec);
-    dobc_scenarios::run::<f64, _>(&spec, 1, &mut trace).unwrap();
+    dobc_scenarios::run(&spec, 1, &mut trace).unwrap();
     let traces = HashMap::from([(spec.name.clone(), trace)]);
     let fig = FIGURES.iter().find(|f| f.paper_figure == Some(5)).unwrap();
     let dir = temp_dir("figure");

@@ -20,9 +20,7 @@ use std::hint::black_box;
 
 fn canonical_loop() -> f64 {
     let spec = dobc_scenarios::canonical("pendulum-tracking").unwrap();
-    dobc_scenarios::run::<f64, _>(&spec, 1_000_000, &mut ())
-        .unwrap()
-        .final_error
+    dobc_scenarios::run(&spec, 1_000_000, &mut ()).unwrap().final_error
 }
 
 fn bench(c: &mut Criterion) {
@@ -98,9 +96,7 @@ fn tracking_with(integrator: dobc_scenarios::IntegratorSpec) -> f64 {
         integrator,
         ..dobc_scenarios::canonical("pendulum-tracking").unwrap()
     };
-    dobc_scenarios::run::<f64, _>(&spec, usize::MAX, &mut ())
-        .unwrap()
-        .final_error
+    dobc_scenarios::run(&spec, usize::MAX, &mut ()).unwrap().final_error
 }
 
 /// Time to accuracy: each integrator at the coarsest setting that puts the

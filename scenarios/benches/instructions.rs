@@ -59,9 +59,7 @@ fn main() {
                 t_end,
                 ..dobc_scenarios::canonical("pendulum-tracking").unwrap()
             };
-            dobc_scenarios::run::<f64, _>(&spec, 1_000_000, &mut ())
-                .unwrap()
-                .final_error
+            dobc_scenarios::run(&spec, 1_000_000, &mut ()).unwrap().final_error
         }),
         ("third-order-fused-literals", |t_end| third_order::fused(t_end, 1e-3)[0]),
         ("third-order-fused-parameters", |t_end| {

@@ -45,7 +45,7 @@ pub use dobc_io::{column_names, sampled_column_names};
 pub use error::{RunFailure, ScenarioError};
 pub use key_path::SpecEditor;
 pub use observers::{OBSERVER_KINDS, ObserverDesign, ObserverKind, SUPPORTED_EXOSYSTEM_STATES, observer_kind};
-pub use run::{LoopVisitor, SpecLoop, SpecTruth, run, validate, with_closed_loop};
+pub use run::{LoopVisitor, SpecLoop, SpecTruth, run, run_in, validate, with_closed_loop};
 pub use sampling::{MAX_SEED, SampledParts, sampled_parts};
 pub use spec::*;
 pub use spec_controller::{

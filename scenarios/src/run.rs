@@ -571,12 +571,25 @@ impl<T: Scalar> LoopVisitor<T> for RunVisitor<'_> {
     }
 }
 
-/// Runs `spec` in scalar type `T`, streaming every `record_every`-th row
-/// (and the last) to `sink`.
-pub fn run<T: Scalar, K: RowSink>(
+/// Runs `spec` in f64, streaming every `record_every`-th row (and the
+/// last) to `sink`.
+///
+/// Not generic on purpose: the scenario loops are compiled once, in this
+/// crate, and every caller links them. (A generic `run` was compiled again,
+/// with all its loop types, in each crate that called it: the CLI, the
+/// studies and the reproduction each carried their own copy.) In another
+/// scalar type: [`run_in`].
+pub fn run(spec: &ScenarioSpec, record_every: usize, sink: &mut dyn RowSink) -> Result<Summary, ScenarioError> {
+    run_in::<f64>(spec, record_every, sink)
+}
+
+/// [`run`] in scalar type `T` (e.g. `f32`, as a microcontroller would run
+/// the loop). Generic, so a crate that calls it compiles the loops in `T`
+/// itself.
+pub fn run_in<T: Scalar>(
     spec: &ScenarioSpec,
     record_every: usize,
-    sink: &mut K,
+    sink: &mut dyn RowSink,
 ) -> Result<Summary, ScenarioError> {
     if record_every == 0 {
         return Err(ScenarioError::invalid("record_every", "0 must be >= 1"));

@@ -16,7 +16,7 @@ fn spec(name: &str) -> ScenarioSpec {
 
 fn run_rows(spec: &ScenarioSpec) -> Rows {
     let mut rows = Rows::default();
-    run::<f64, _>(spec, 1, &mut rows).unwrap();
+    run(spec, 1, &mut rows).unwrap();
     rows
 }
 
@@ -226,7 +226,7 @@ fn fuzzy_grid_with_options_runs() {
 }
 
 fn invalid_key(s: &ScenarioSpec) -> String {
-    match run::<f64, _>(s, 1, &mut ()) {
+    match run(s, 1, &mut ()) {
         Err(ScenarioError::Invalid { key, .. }) => key,
         other => panic!("expected an invalid value, got {other:?}"),
     }

@@ -53,7 +53,7 @@ impl RowSink for Columns {
 #[test]
 fn the_scenario_is_the_typed_loop_bit_for_bit() {
     let spec = arm();
-    let summary = dobc_scenarios::run::<f64, _>(&spec, 1_000_000, &mut ()).unwrap();
+    let summary = dobc_scenarios::run(&spec, 1_000_000, &mut ()).unwrap();
 
     // The same loop composed from the typed components, with the values of
     // scenarios/src/arm_scenario.rs.
@@ -90,7 +90,7 @@ fn the_observer_error_is_the_first_order_filter_of_the_disturbance_rate() {
     // below 1e-40 after 5 s).
     let spec = arm();
     let mut rows = Columns::new(&["t", "d", "d_hat"]);
-    dobc_scenarios::run::<f64, _>(&spec, 1, &mut rows).unwrap();
+    dobc_scenarios::run(&spec, 1, &mut rows).unwrap();
     let late = rows.rows.iter().filter(|r| r[0] >= 5.0);
     let max_d_tilde = late.map(|r| (r[1] - r[2]).abs()).fold(0.0, f64::max);
     let (a, omega, lambda) = (50.0_f64, 2.0_f64, 20.0_f64);

@@ -13,7 +13,7 @@ fn spec(name: &str) -> ScenarioSpec {
 
 fn run_rows(spec: &ScenarioSpec) -> (Rows, Result<dobc_scenarios::Summary, ScenarioError>) {
     let mut rows = Rows::default();
-    let r = run::<f64, _>(spec, 1, &mut rows);
+    let r = run(spec, 1, &mut rows);
     (rows, r)
 }
 
@@ -149,8 +149,8 @@ fn f32_and_f64_agree_to_f32_precision() {
     };
     let mut a = Rows::default();
     let mut b = Rows::default();
-    run::<f32, _>(&s, 1, &mut a).unwrap();
-    run::<f64, _>(&s, 1, &mut b).unwrap();
+    dobc_scenarios::run_in::<f32>(&s, 1, &mut a).unwrap();
+    run(&s, 1, &mut b).unwrap();
     assert_eq!(a.rows.len(), b.rows.len());
     // One evaluation: f32 relative precision.
     let u = a.index("u");
@@ -174,31 +174,27 @@ fn f32_and_f64_agree_to_f32_precision() {
 fn bad_values_are_named() {
     let mut s = spec("pendulum-sat");
     s.x0 = vec![0.1];
-    assert!(matches!(run::<f64, _>(&s, 1, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "x0"));
+    assert!(matches!(run(&s, 1, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "x0"));
     let mut s = spec("pendulum-sat");
     if let dobc_scenarios::ControllerSpec::Smc { eta, .. } = &mut s.controller {
         *eta = -1.0;
     }
-    assert!(
-        matches!(run::<f64, _>(&s, 1, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "controller.eta")
-    );
+    assert!(matches!(run(&s, 1, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "controller.eta"));
     let mut s = spec("pendulum-sat");
     if let dobc_scenarios::ControllerSpec::Smc { c, .. } = &mut s.controller {
         *c = vec![1.0, -1.0];
     }
-    assert!(
-        matches!(run::<f64, _>(&s, 1, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "controller.c[1]")
-    );
+    assert!(matches!(run(&s, 1, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "controller.c[1]"));
     let s = ScenarioSpec {
         t_end: 0.0,
         ..spec("pendulum-sat")
     };
-    assert!(matches!(run::<f64, _>(&s, 1, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "t_end"));
+    assert!(matches!(run(&s, 1, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "t_end"));
     let mut s = spec("pendulum-sat");
     s.integrator = dobc_scenarios::IntegratorSpec::Rk4 { dt: f64::NAN };
-    assert!(matches!(run::<f64, _>(&s, 1, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "integrator.dt"));
+    assert!(matches!(run(&s, 1, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "integrator.dt"));
     assert!(
-        matches!(run::<f64, _>(&spec("pendulum-sat"), 0, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "record_every")
+        matches!(run(&spec("pendulum-sat"), 0, &mut ()), Err(ScenarioError::Invalid { key, .. }) if key == "record_every")
     );
 }
 

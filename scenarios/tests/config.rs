@@ -23,8 +23,8 @@ fn every_canonical_scenario_round_trips_to_the_identical_run() {
             ..s.clone()
         };
         let (mut a, mut b) = (Rows::default(), Rows::default());
-        let ra = run::<f64, _>(&short(&spec), 1, &mut a).map(|s| s.steps);
-        let rb = run::<f64, _>(&short(&back), 1, &mut b).map(|s| s.steps);
+        let ra = run(&short(&spec), 1, &mut a).map(|s| s.steps);
+        let rb = run(&short(&back), 1, &mut b).map(|s| s.steps);
         assert_eq!(ra.ok(), rb.ok(), "{name}");
         assert_eq!(a.rows.len(), b.rows.len());
         for (x, y) in a.rows.iter().zip(&b.rows) {

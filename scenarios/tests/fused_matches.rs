@@ -31,7 +31,7 @@ impl RowSink for Last {
 fn fused_loop_equals_the_composed_one() {
     let spec = canonical("pendulum-tracking").unwrap();
     let mut last = Last(Vec::new());
-    run::<f64, _>(&spec, 1000, &mut last).unwrap();
+    run(&spec, 1000, &mut last).unwrap();
     let y = fused::pendulum_tracking_fused(30.0, 1e-3);
     let (x1, x2, d_hat) = (last.0[1].unwrap(), last.0[2].unwrap(), last.0[7].unwrap());
     assert!((x1 - y[0]).abs() < 1e-10, "{x1} vs {}", y[0]);
@@ -55,7 +55,7 @@ fn fused_loop_equals_the_composed_one() {
 fn the_lean_twin_equals_the_library_bit_for_bit() {
     let spec = canonical("pendulum-tracking").unwrap();
     let mut last = Last(Vec::new());
-    run::<f64, _>(&spec, 1000, &mut last).unwrap();
+    run(&spec, 1000, &mut last).unwrap();
     let q = lean::LeanParameters::canonical();
     let y = lean::pendulum_tracking_lean(&q, spec.t_end);
     let d_hat = y[2] + q.k * y[1];

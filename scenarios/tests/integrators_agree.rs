@@ -19,8 +19,8 @@ fn dormand_prince_and_rk4_agree_on_pendulum_sat() {
         },
         ..rk4.clone()
     };
-    let a = run::<f64, _>(&rk4, 1, &mut ()).unwrap();
-    let b = run::<f64, _>(&dp, 1, &mut ()).unwrap();
+    let a = run(&rk4, 1, &mut ()).unwrap();
+    let b = run(&dp, 1, &mut ()).unwrap();
     assert_eq!(b.t_final, 5.0);
     assert!(b.steps < a.steps, "adaptive steps {} vs fixed {}", b.steps, a.steps);
     for (x, y) in a.x_final.iter().zip(&b.x_final) {

@@ -55,7 +55,7 @@ fn scenario_builder_refuses_every_non_finite_value() {
                     assert!(e.contains('`'), "{name}: {path}: the error names a key: {e}");
                 }
                 if validated.is_ok() && !long {
-                    let r = dobc_scenarios::run::<f64, _>(&s, 1, &mut ());
+                    let r = dobc_scenarios::run(&s, 1, &mut ());
                     let _ = r;
                 }
                 checked += 1;

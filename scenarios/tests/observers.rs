@@ -56,7 +56,7 @@ fn every_variant_round_trips_and_runs() {
         let back = from_toml(&text).unwrap_or_else(|e| panic!("{observer:?}: {e}\n{text}"));
         assert_eq!(back, spec);
         let mut rows = Rows::default();
-        let summary = run::<f64, _>(&spec, 1, &mut rows).unwrap_or_else(|e| panic!("{observer:?}: {e}"));
+        let summary = run(&spec, 1, &mut rows).unwrap_or_else(|e| panic!("{observer:?}: {e}"));
         assert_eq!(summary.steps, 2001);
         // Every row has an estimate, and the record's contract columns come first.
         assert_eq!(
@@ -167,7 +167,7 @@ fn ramp_late_mean_d_tilde(observer: ObserverSpec) -> f64 {
         ..canonical("pendulum-ramp-disturbance").unwrap()
     };
     let mut rows = Rows::default();
-    run::<f64, _>(&spec, 1, &mut rows).unwrap();
+    run(&spec, 1, &mut rows).unwrap();
     let late: Vec<f64> = rows
         .rows
         .iter()
@@ -220,7 +220,7 @@ fn super_twisting_estimator_fails_above_its_rate_bound() {
             ..tracking_with(ObserverSpec::Sto { rate_bound })
         };
         let mut rows = Rows::default();
-        run::<f64, _>(&spec, 1, &mut rows).unwrap_or_else(|e| panic!("L = {rate_bound}: {e}"));
+        run(&spec, 1, &mut rows).unwrap_or_else(|e| panic!("L = {rate_bound}: {e}"));
         let (t, d, d_hat) = (rows.column("t"), rows.column("d"), rows.column("d_hat"));
         (0..t.len())
             .filter(|&i| t[i] >= 10.0)

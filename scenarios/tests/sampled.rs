@@ -16,7 +16,7 @@ fn sampled(name: &str, sampling: SamplingSpec, t_end: f64) -> ScenarioSpec {
 
 fn rows(spec: &ScenarioSpec) -> Rows {
     let mut rows = Rows::default();
-    run::<f64, _>(spec, 1, &mut rows).unwrap();
+    run(spec, 1, &mut rows).unwrap();
     rows
 }
 
@@ -220,7 +220,7 @@ fn the_adaptive_loop_runs_sampled() {
 fn bad_values_name_the_key_and_the_bound() {
     let check = |s: SamplingSpec, key: &str, bound: &str| {
         let spec = sampled("pendulum-sat", s, 1.0);
-        match run::<f64, _>(&spec, 1, &mut ()) {
+        match run(&spec, 1, &mut ()) {
             Err(ScenarioError::Invalid { key: k, message }) => {
                 assert_eq!(k, key, "{message}");
                 assert!(message.contains(bound), "{message}");

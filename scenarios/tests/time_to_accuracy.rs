@@ -41,7 +41,7 @@ fn end_state(integrator: IntegratorSpec) -> ([f64; 3], usize) {
         ..canonical("pendulum-tracking").unwrap()
     };
     let mut rows = Rows::default();
-    let summary = run::<f64, _>(&spec, usize::MAX, &mut rows).unwrap();
+    let summary = run(&spec, usize::MAX, &mut rows).unwrap();
     assert_eq!(rows.last("t"), 30.0);
     (
         [rows.last("x1"), rows.last("x2"), rows.last("d_hat")],

@@ -48,7 +48,7 @@ fn every_variant_runs_to_the_end() {
         assert!(VARIANT_NAMES.contains(&name), "{name}");
         let spec = canonical(name).unwrap();
         let mut rows = Rows::default();
-        let s = run::<f64, _>(&spec, 1, &mut rows).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let s = run(&spec, 1, &mut rows).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(s.steps, 30_001, "{name}");
         assert!(
             s.final_error <= bound,
@@ -61,7 +61,7 @@ fn every_variant_runs_to_the_end() {
 #[test]
 fn the_integral_surface_starts_and_stays_on_sigma_zero() {
     let mut rows = Rows::default();
-    run::<f64, _>(&canonical("pendulum-ism").unwrap(), 1, &mut rows).unwrap();
+    run(&canonical("pendulum-ism").unwrap(), 1, &mut rows).unwrap();
     let sigma = rows.column("sigma");
     assert_eq!(sigma[0], 0.0);
     let band = sigma.iter().fold(0.0_f64, |m, s| m.max(s.abs()));
@@ -82,8 +82,8 @@ fn super_twisting_removes_the_chattering_of_the_sign_law() {
         ..sta.clone()
     };
     let (mut a, mut b) = (Rows::default(), Rows::default());
-    run::<f64, _>(&sta, 1, &mut a).unwrap();
-    run::<f64, _>(&sign, 1, &mut b).unwrap();
+    run(&sta, 1, &mut a).unwrap();
+    run(&sign, 1, &mut b).unwrap();
     let (tv_sta, tv_sign) = (total_variation(&a.column("u")), total_variation(&b.column("u")));
     assert!(10.0 * tv_sta < tv_sign, "TV(u): sta {tv_sta}, sign {tv_sign}");
     // The integrator v is recorded.
@@ -175,7 +175,7 @@ fn new_kinds_are_checked_with_key_and_line() {
     ] {
         let spec = from_toml(&text.replace(section, &format!("[controller.switching]\n{kind}"))).unwrap();
         let short = ScenarioSpec { t_end: 1.0, ..spec };
-        run::<f64, _>(&short, 1, &mut Rows::default()).unwrap();
+        run(&short, 1, &mut Rows::default()).unwrap();
     }
     let bad = text.replace("kind = \"smc\"", "kind = \"twisting\"");
     let err = from_toml(&bad).unwrap_err();

@@ -13,6 +13,7 @@
 mod figures;
 mod scenario;
 mod study;
+mod units;
 
 pub use scenario::{
     CONTROLLERS, CompareOptions, CompareReport, Design, OBSERVERS, ScenarioRun, SmcDesign, Variant, compare, markdown,
@@ -21,3 +22,4 @@ pub use study::{
     CompareError, CompareRow, REACH_BAND, Study, StudyReport, StudySettings, controllers_table, rows_markdown,
     runs_table,
 };
+pub use units::Units;

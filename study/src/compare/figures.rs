@@ -28,6 +28,7 @@
 //! gap, a smaller value is drawn at that floor and the axis label names it
 //! ([`dobc_figures::Scale::Log`]).
 
+use super::units::Units;
 use crate::trace::{Quantity, Trace};
 use dobc_figures::style::series_style;
 use dobc_figures::{PanelFigure, PanelSpec, Scale, SeriesSpec};
@@ -210,7 +211,7 @@ fn series(panel: &Panel, runs: &[&FigureRun], y: Quantity) -> Cow<'static, [Seri
 }
 
 /// The overlay figures of `runs` (`compare-u` only `with_u`), as specs.
-pub(crate) fn figures(runs: &[FigureRun], with_u: bool) -> Vec<PanelFigure> {
+pub(crate) fn figures(runs: &[FigureRun], with_u: bool, units: &Units) -> Vec<PanelFigure> {
     let all: Vec<&FigureRun> = runs.iter().collect();
     let estimating: Vec<&FigureRun> = runs.iter().filter(|r| r.estimates).collect();
     let t_label = Cow::Borrowed("t (s)");
@@ -223,7 +224,7 @@ pub(crate) fn figures(runs: &[FigureRun], with_u: bool) -> Vec<PanelFigure> {
             rows.push(PanelSpec {
                 title: Cow::Owned(p.title.clone()),
                 x_label: t_label.clone(),
-                y_label: Cow::Borrowed("D \u{2212} d\u{302} (rad/s²)"),
+                y_label: Cow::Owned(Units::label("D \u{2212} d\u{302}", &units.d)),
                 y_scale: Scale::Linear,
                 series: series.clone(),
                 legend: false,
@@ -231,7 +232,7 @@ pub(crate) fn figures(runs: &[FigureRun], with_u: bool) -> Vec<PanelFigure> {
             rows.push(PanelSpec {
                 title: Cow::Owned(p.title),
                 x_label: t_label.clone(),
-                y_label: Cow::Borrowed("|D \u{2212} d\u{302}| (rad/s²)"),
+                y_label: Cow::Owned(Units::label("|D \u{2212} d\u{302}|", &units.d)),
                 y_scale: Scale::Log,
                 series,
                 legend: true,
@@ -247,14 +248,14 @@ pub(crate) fn figures(runs: &[FigureRun], with_u: bool) -> Vec<PanelFigure> {
             panels: rows,
         });
     }
-    let stacked = |file: &'static str, caption: &'static str, y: Quantity, y_label: &'static str| {
+    let stacked = |file: &'static str, caption: &'static str, y: Quantity, y_label: String| {
         let panels: Vec<PanelSpec> = panels(&all)
             .into_iter()
             .map(|p| PanelSpec {
                 series: series(&p, &all, y),
                 title: Cow::Owned(p.title),
                 x_label: t_label.clone(),
-                y_label: Cow::Borrowed(y_label),
+                y_label: Cow::Owned(y_label.clone()),
                 y_scale: Scale::Linear,
                 legend: true,
             })
@@ -271,14 +272,14 @@ pub(crate) fn figures(runs: &[FigureRun], with_u: bool) -> Vec<PanelFigure> {
             "compare-e",
             "Observer comparison: tracking error e = x1 − x1d",
             Quantity::Difference("x1", "x1_ref"),
-            "x_1 \u{2212} x_{1d} (rad)",
+            Units::label("x_1 \u{2212} x_{1d}", &units.x1),
         ));
         if with_u {
             out.push(stacked(
                 "compare-u",
                 "Controller comparison: control input u",
                 Quantity::Column("u"),
-                "u (N)",
+                Units::label("u", &units.u),
             ));
         }
     }
@@ -298,8 +299,9 @@ pub(crate) fn draw(
     traces: &HashMap<String, Trace>,
     out: &Path,
     with_u: bool,
+    units: &Units,
 ) -> Result<(), FigureFailed> {
-    for f in figures(runs, with_u) {
+    for f in figures(runs, with_u, units) {
         crate::draw::render_panels(&f, traces, out).map_err(|message| FigureFailed {
             file: f.file.to_string(),
             message,
@@ -384,7 +386,7 @@ mod tests {
         for c in 0..=9 {
             for o in 1..=12 {
                 let runs = grid(c, o);
-                for f in figures(&runs, true) {
+                for f in figures(&runs, true, &Units::new("rad", "rad/s²", "N")) {
                     for panel in &f.panels {
                         let styles: Vec<_> = panel.series.iter().map(|s| (s.color, s.dash)).collect();
                         for (k, a) in styles.iter().enumerate() {
@@ -397,7 +399,7 @@ mod tests {
         // Two controllers × five observers: NDO is the same curve style in
         // both controllers' panels.
         let runs = grid(2, 5);
-        let f = figures(&runs, false);
+        let f = figures(&runs, false, &Units::new("rad", "rad/s²", "N"));
         let e = f.iter().find(|f| f.file == "compare-e").unwrap();
         assert_eq!(e.panels.len(), 2);
         assert_eq!(e.panels[0].series.len(), 5);
@@ -414,7 +416,7 @@ mod tests {
         let mut runs = grid(2, 5);
         // A run without an estimate has no d̃ curve.
         runs[4].estimates = false;
-        let f = figures(&runs, true);
+        let f = figures(&runs, true, &Units::new("rad", "rad/s²", "N"));
         let d = f.iter().find(|f| f.file == "compare-d-tilde").unwrap();
         assert_eq!(d.columns, 2);
         assert_eq!(d.panels.len(), 4, "2 panels (9 curves), each linear and log");
@@ -425,9 +427,13 @@ mod tests {
         }
         assert_eq!(d.panels[0].series.len(), 4);
         assert!(f.iter().any(|f| f.file == "compare-u"));
-        assert!(!figures(&runs, false).iter().any(|f| f.file == "compare-u"));
+        assert!(
+            !figures(&runs, false, &Units::new("rad", "rad/s²", "N"))
+                .iter()
+                .any(|f| f.file == "compare-u")
+        );
         // Five curves or fewer: one row, untitled, legend texts in full.
-        let one = figures(&grid(1, 3), false);
+        let one = figures(&grid(1, 3), false, &Units::new("rad", "rad/s²", "N"));
         assert_eq!(one.len(), 2, "no u without controllers named");
         assert_eq!(one[0].panels.len(), 2);
         assert_eq!(one[0].panels[0].title, "");
@@ -475,7 +481,7 @@ mod tests {
         assert_eq!(p.iter().map(|q| q.curves.len()).collect::<Vec<_>>(), vec![4, 3]);
         assert_eq!(p[1].title, "part 2 of 2");
         // The second part's styles continue the first's.
-        let f = figures(&runs, false);
+        let f = figures(&runs, false, &Units::new("rad", "rad/s²", "N"));
         let styles: Vec<_> = f[1]
             .panels
             .iter()

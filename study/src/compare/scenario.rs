@@ -57,6 +57,7 @@
 
 use super::figures::{draw, grid_run};
 use super::study::{CompareError, CompareRow, io, rows_markdown, score_run};
+use super::units::Units;
 use crate::metrics::EstimateTarget;
 use crate::run::{LoopRun, LoopRunEnd};
 use dobc_io::RowSink;
@@ -308,7 +309,7 @@ pub fn compare(options: &CompareOptions) -> Result<CompareReport, CompareError> 
         design,
         rows,
     };
-    draw(&keys, &traces, out, named_controllers)?;
+    draw(&keys, &traces, out, named_controllers, &Units::of(&base.plant))?;
     let md = out.join("compare.md");
     std::fs::write(&md, markdown(&report, base)).map_err(io(&md))?;
     let json = out.join("compare.json");
@@ -358,22 +359,12 @@ impl LoopRun for ScenarioRun<'_> {
             }
         }
         let mut names = Names(Vec::new());
-        let _ = dobc_scenarios::run::<f64, _>(self.0, 1, &mut names);
+        let _ = dobc_scenarios::run(self.0, 1, &mut names);
         names.0
     }
 
     fn run(&self, sink: &mut dyn RowSink) -> Result<LoopRunEnd, String> {
-        /// The sink behind the boundary (`dobc_scenarios::run` takes a sized one).
-        struct Forward<'s>(&'s mut dyn RowSink);
-        impl RowSink for Forward<'_> {
-            fn columns(&mut self, names: &[String]) -> std::io::Result<()> {
-                self.0.columns(names)
-            }
-            fn row(&mut self, values: &[Option<f64>]) -> std::io::Result<()> {
-                self.0.row(values)
-            }
-        }
-        match dobc_scenarios::run::<f64, _>(self.0, 1, &mut Forward(sink)) {
+        match dobc_scenarios::run(self.0, 1, sink) {
             Ok(summary) => Ok(LoopRunEnd {
                 steps: summary.steps,
                 t_final: summary.t_final,

@@ -8,6 +8,7 @@
 //! same [`score_run`], [`draw`] and [`rows_markdown`].
 
 use super::figures::{FIGURE_CURVES, FigureRun, draw};
+use super::units::Units;
 use crate::metrics::{EstimateTarget, Metrics, MetricsSink};
 use crate::run::LoopRun;
 use crate::trace::Trace;
@@ -277,6 +278,8 @@ pub struct StudySettings {
     /// figures; `None`: nothing is written (the records go to a temporary
     /// folder that is removed).
     pub out: Option<PathBuf>,
+    /// The units the figures' axes name ([`Units::default`]: none).
+    pub units: Units,
 }
 
 impl StudySettings {
@@ -289,7 +292,14 @@ impl StudySettings {
             t_end,
             against: EstimateTarget::Lumped,
             out: None,
+            units: Units::default(),
         }
+    }
+
+    /// Names the units of x1, d and u on the figures' axes.
+    pub fn units(mut self, units: Units) -> Self {
+        self.units = units;
+        self
     }
 
     /// Writes into `out`.
@@ -398,7 +408,7 @@ impl<'a> Study<'a> {
             let _ = std::fs::remove_dir_all(out);
             return Ok(report);
         }
-        draw(&keys, &traces, out, false).map_err(CompareError::from)?;
+        draw(&keys, &traces, out, false, &self.settings.units).map_err(CompareError::from)?;
         let mut md = String::new();
         let _ = writeln!(md, "# dobc study: {}\n", st.name);
         if !st.description.is_empty() {
