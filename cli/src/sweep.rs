@@ -24,8 +24,9 @@ controller.eta, integrator.dt, ...; a key that is a whole number (a seed,
 a count) takes the whole numbers in [LO, HI], ends included.
 
 Without --vary, the default ranges: x0[0] and x0[1] in [-1, 1] (rad and
-rad/s, pendulum and gyro alike), and every disturbance term's amplitude
-(a constant's value, a ramp's slope) from 0 to twice the scenario's.
+rad/s, pendulum and gyro alike; the arm's x0[0] in [-0.5, 0.5] rad, x0[1]
+and x0[2] in [-1, 1]), and every disturbance term's amplitude (a
+constant's value, a ramp's slope) from 0 to twice the scenario's.
 
 Writes into DIR:
   sweep.csv         one row per sample: sample, the values drawn, outcome

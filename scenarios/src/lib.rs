@@ -2,9 +2,10 @@
 //!
 //! The canonical scenarios of [method §7](dobc_core::method#7-canonical-scenarios) (the paper's two examples and the
 //! beyond-the-paper stress cases) as [`ScenarioSpec`] data, defined once and
-//! used by the CLI, the tests and the benches; and the runner that turns a
-//! spec into a typed, monomorphised [`dobc_core::ClosedLoop`]
-//! ([`with_closed_loop`]) and runs it ([`run`]) into a [`dobc_io::RowSink`] with the
+//! used by the CLI, the tests and the benches, with the arm of state size 3
+//! (`arm-tracking`); and the runner that turns a spec into a closed loop
+//! at its plant's state size, [`dobc_core::ClosedLoop`]
+//! ([`with_closed_loop`]), and runs it ([`run`]) into a [`dobc_io::RowSink`] with the
 //! columns of [method §8](dobc_core::method#8-the-run-record-csv-contract) — for example a [`dobc_io::CsvSink`]. Scenario files: a spec
 //! as TOML ([`to_toml`], [`from_toml`]), with errors naming key and line;
 //! one number set by its dotted key path ([`SpecEditor`]). The component

@@ -159,9 +159,11 @@ fn paper_plant<T: Scalar>(spec: &ScenarioSpec) -> Result<Option<SpecPlant<T>>, S
     })
 }
 
-/// Builds the scenario's closed loop in scalar type `T` and hands it to
-/// `visitor`. Every value is checked first; a bad one is an error naming its
-/// key.
+/// Builds the scenario's closed loop in scalar type `T`, at its plant's
+/// state size ([`PlantSpec::state_size`]: 2 for the pendulum and the gyro,
+/// 3 for the arm), and hands it to `visitor`. Every value is checked first;
+/// a bad one is an error naming its key (a vector of the wrong length
+/// names it too: `x0`, `observer.l`, `controller.c`, …).
 pub fn with_closed_loop<T: Scalar, V: LoopVisitor<T>>(
     spec: &ScenarioSpec,
     visitor: V,

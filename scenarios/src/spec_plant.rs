@@ -1,6 +1,7 @@
-//! One type for the built-in plants a scenario file names (method §7):
-//! the inverted pendulum of the paper's first example and the gyro of its
-//! second, chosen at run time.
+//! One type for the paper's two plants a scenario file names (method §7):
+//! the inverted pendulum of its first example and the gyro of its second,
+//! chosen at run time (both of state size 2; the arm, of 3, is its own
+//! loop type).
 //!
 //! The runner builds one closed loop per scalar type instead of one per
 //! plant; [`SpecPlant::terms`] is one match per evaluation, and each arm
