@@ -262,11 +262,22 @@ impl<O, C> RowRecorder<'_, O, C> {
         let sm = &mut self.summary;
         sm.steps += 1;
         sm.t_final = to_f64(t);
-        // Reuses the buffer: no allocation per step.
-        sm.x_final.clear();
-        sm.x_final.extend(x.iter().map(|x| to_f64(*x)));
+        // The last x by copy into the buffer, sized on the first step: no
+        // allocation and no iterator chain per step.
+        match <&mut [f64; N]>::try_from(sm.x_final.as_mut_slice()) {
+            Ok(last) => *last = std::array::from_fn(|i| to_f64(x[i])),
+            Err(_) => {
+                sm.x_final.clear();
+                sm.x_final.extend(x.iter().map(|x| to_f64(*x)));
+            }
+        }
         sm.final_error = to_f64((x - o.x_ref).norm());
-        sm.max_abs_u = sm.max_abs_u.max(to_f64(o.u).abs());
+        // One compare: |u| is never below 0 and a NaN one is skipped, as
+        // `f64::max` skips it.
+        let u = to_f64(o.u).abs();
+        if u > sm.max_abs_u {
+            sm.max_abs_u = u;
+        }
     }
 }
 
