@@ -40,11 +40,21 @@ pub fn vector<T: Scalar>(key: &str, v: &[f64]) -> Result<SVector<T, N>, Scenario
 /// kind by kind (constants, ramps, sinusoids, A sin(x1 x2), gyro forcings;
 /// within a kind in file order), each kind only
 /// when present — so no term's work is done for a spec that lacks it (a list
-/// of mixed terms let the compiler compute sin(x1 x2) for every spec).
+/// of mixed terms let the compiler compute sin(x1 x2) for every spec) —
+/// except the first sinusoid's sin (see `first_sinusoid`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpecDisturbance<T> {
     constant: Option<ConstantDisturbance<T>>,
     ramp: Option<Ramp<T>>,
+    /// The first sinusoid, held inline and evaluated whether the spec has
+    /// one or not (then a zero one, A = ω = φ = 0, whose value is not
+    /// added): straight-line code, so that the compiler computes its sin
+    /// once for RK4's two stages at t + h/2, as in a typed loop (a sin in a
+    /// loop over a `Vec`, or under a branch, it computes at both).
+    first_sinusoid: Sinusoid<T>,
+    /// Whether the spec has a sinusoid (`first_sinusoid` is its first).
+    has_sinusoid: bool,
+    /// The sinusoids after the first, in file order.
     sinusoids: Vec<Sinusoid<T>>,
     state_product: Option<SineOfStateProduct<T>>,
     gyro: Vec<GyroForcing<T>>,
@@ -56,9 +66,14 @@ impl<T: Scalar> SpecDisturbance<T> {
         let mut constant: Option<f64> = None;
         let mut ramp: Option<f64> = None;
         let mut state_product: Option<f64> = None;
+        let zero = T::zero();
         let mut d = Self {
             constant: None,
             ramp: None,
+            // The zero sinusoid A = ω = φ = 0 is valid (all finite).
+            first_sinusoid: Sinusoid::new(zero, zero, zero)
+                .map_err(|e| ScenarioError::parameter("truth.disturbance", e))?,
+            has_sinusoid: false,
             sinusoids: Vec::new(),
             state_product: None,
             gyro: Vec::new(),
@@ -79,9 +94,15 @@ impl<T: Scalar> SpecDisturbance<T> {
                     amplitude,
                     omega,
                     phase,
-                } => d
-                    .sinusoids
-                    .push(Sinusoid::new(lit(amplitude), lit(omega), lit(phase)).map_err(err)?),
+                } => {
+                    let sinusoid = Sinusoid::new(lit(amplitude), lit(omega), lit(phase)).map_err(err)?;
+                    if d.has_sinusoid {
+                        d.sinusoids.push(sinusoid);
+                    } else {
+                        d.first_sinusoid = sinusoid;
+                        d.has_sinusoid = true;
+                    }
+                }
                 DisturbanceTerm::SineOfStateProduct { amplitude } => {
                     SineOfStateProduct::<T>::new(lit(amplitude)).map_err(err)?;
                     state_product = Some(state_product.map_or(amplitude, |a| a + amplitude));
@@ -101,6 +122,11 @@ impl<T: Scalar> SpecDisturbance<T> {
             .map(|a| SineOfStateProduct::new(lit(a)))
             .transpose()
             .map_err(whole)?;
+        if spec.is_empty() {
+            // d ≡ 0 as the constant 0: `value` sums from −0, and −0 + 0 is
+            // the +0 of `T::zero()`.
+            d.constant = Some(ConstantDisturbance::new(zero).map_err(whole)?);
+        }
         Ok(d)
     }
 }
@@ -111,6 +137,8 @@ impl<T: Scalar> ToScalar for SpecDisturbance<T> {
         Ok(SpecDisturbance {
             constant: self.constant.map(|c| c.to_scalar()).transpose()?,
             ramp: self.ramp.map(|r| r.to_scalar()).transpose()?,
+            first_sinusoid: self.first_sinusoid.to_scalar()?,
+            has_sinusoid: self.has_sinusoid,
             sinusoids: self.sinusoids.iter().map(|s| s.to_scalar()).collect::<Result<_, _>>()?,
             state_product: self.state_product.map(|s| s.to_scalar()).transpose()?,
             gyro: self.gyro.iter().map(|g| g.to_scalar()).collect::<Result<_, _>>()?,
@@ -121,27 +149,32 @@ impl<T: Scalar> ToScalar for SpecDisturbance<T> {
 impl<T: Scalar> Disturbance<T, N> for SpecDisturbance<T> {
     #[inline]
     fn value(&self, t: T, x: &SVector<T, N>) -> T {
-        // Summed from the first present part (no leading `0 +`).
-        let mut sum: Option<T> = None;
-        let mut add = |v: T| sum = Some(sum.map_or(v, |s| s + v));
+        // Summed from −0, the exact identity of + (−0 + v is v for every v,
+        // +0 included, in each part of a dual number too): the sum of the
+        // parts present, in the order above, with no `Option` around it.
+        let none = -T::zero();
+        let mut sum = none;
         if let Some(c) = &self.constant {
-            add(c.value(t, x));
+            sum = sum + c.value(t, x);
         }
         if let Some(r) = &self.ramp {
-            add(r.value(t, x));
+            sum = sum + r.value(t, x);
         }
+        // Evaluated whether present or not (see `first_sinusoid`).
+        let first = self.first_sinusoid.value(t, x);
+        sum = sum + if self.has_sinusoid { first } else { none };
         for s in &self.sinusoids {
-            add(s.value(t, x));
+            sum = sum + s.value(t, x);
         }
         if let Some(s) = &self.state_product {
-            add(s.value(t, x));
+            sum = sum + s.value(t, x);
         }
         if !self.gyro.is_empty() {
             for g in &self.gyro {
-                add(g.value(t, x));
+                sum = sum + g.value(t, x);
             }
         }
-        sum.unwrap_or_else(T::zero)
+        sum
     }
 }
 
