@@ -25,7 +25,12 @@ impl<T: Scalar> Saturation<T> {
 impl<T: Scalar> SwitchingLaw<T> for Saturation<T> {
     #[inline]
     fn switch(&self, sigma: T) -> T {
-        (sigma / self.phi).clamp(-T::one(), T::one())
+        // Clamped to [−1, 1] as `f64::clamp` does it, one bound after the
+        // other (a `maxsd` and a `minsd` for f64), where simba's `clamp`
+        // nests the two tests; the same value for every σ, NaN included.
+        let s = sigma / self.phi;
+        let s = if s < -T::one() { -T::one() } else { s };
+        if s > T::one() { T::one() } else { s }
     }
     #[inline]
     fn boundary_layer(&self) -> Option<T> {
@@ -51,6 +56,26 @@ mod tests {
         assert_eq!(s.switch(1.0), 1.0);
         assert_eq!(s.switch(-1.0), -1.0);
         assert_eq!(Saturation::new(0.0).unwrap_err().name, "phi");
+    }
+
+    #[test]
+    fn sat_is_f64_clamp_bit_for_bit() {
+        // The records stay bit-identical: every σ/φ, the bounds, ±0, ±∞ and
+        // NaN give f64::clamp's bits (the form simba's `clamp` gave before).
+        let s = Saturation::new(0.5).unwrap();
+        for sigma in [
+            -1e300, -1.0, -0.5, -0.25, -1e-300, -0.0, 0.0, 1e-300, 0.25, 0.5, 1.0, 1e300,
+        ] {
+            let want = (sigma / 0.5_f64).clamp(-1.0, 1.0);
+            let before = dobc_core::nalgebra::RealField::clamp(sigma / 0.5_f64, -1.0, 1.0);
+            assert_eq!(s.switch(sigma).to_bits(), want.to_bits(), "sigma = {sigma}");
+            assert_eq!(s.switch(sigma).to_bits(), before.to_bits(), "sigma = {sigma}");
+        }
+        for sigma in [f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(s.switch(sigma), sigma.signum());
+        }
+        assert!(s.switch(f64::NAN).is_nan());
+        assert!(dobc_core::nalgebra::RealField::clamp(f64::NAN, -1.0, 1.0).is_nan());
     }
 
     #[test]
