@@ -155,23 +155,23 @@ impl<T: Scalar> Disturbance<T, N> for SpecDisturbance<T> {
         let none = -T::zero();
         let mut sum = none;
         if let Some(c) = &self.constant {
-            sum = sum + c.value(t, x);
+            sum += c.value(t, x);
         }
         if let Some(r) = &self.ramp {
-            sum = sum + r.value(t, x);
+            sum += r.value(t, x);
         }
         // Evaluated whether present or not (see `first_sinusoid`).
         let first = self.first_sinusoid.value(t, x);
-        sum = sum + if self.has_sinusoid { first } else { none };
+        sum += if self.has_sinusoid { first } else { none };
         for s in &self.sinusoids {
-            sum = sum + s.value(t, x);
+            sum += s.value(t, x);
         }
         if let Some(s) = &self.state_product {
-            sum = sum + s.value(t, x);
+            sum += s.value(t, x);
         }
         if !self.gyro.is_empty() {
             for g in &self.gyro {
-                sum = sum + g.value(t, x);
+                sum += g.value(t, x);
             }
         }
         sum
