@@ -40,17 +40,18 @@ pub fn vector<T: Scalar, const N: usize>(key: &str, v: &[f64]) -> Result<SVector
 /// kind by kind (constants, ramps, sinusoids, A sin(x1 x2), gyro forcings;
 /// within a kind in file order), each kind only
 /// when present — so no term's work is done for a spec that lacks it (a list
-/// of mixed terms let the compiler compute sin(x1 x2) for every spec) —
-/// except the first sinusoid's sin (see `first_sinusoid`).
+/// of mixed terms let the compiler compute sin(x1 x2) for every spec).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpecDisturbance<T> {
     constant: Option<ConstantDisturbance<T>>,
     ramp: Option<Ramp<T>>,
-    /// The first sinusoid, held inline and evaluated whether the spec has
-    /// one or not (then a zero one, A = ω = φ = 0, whose value is not
-    /// added): straight-line code, so that the compiler computes its sin
-    /// once for RK4's two stages at t + h/2, as in a typed loop (a sin in a
-    /// loop over a `Vec`, or under a branch, it computes at both).
+    /// The first sinusoid, held inline (a zero one, A = ω = φ = 0, when
+    /// the spec has none; then not evaluated): 24 instructions a step less
+    /// than in the `Vec` on pendulum-tracking. (Evaluated without the
+    /// branch, its sin is shared by RK4's two stages at t + h/2, as in a
+    /// typed loop, 100 less again; but then every spec without a sinusoid
+    /// pays for sin(0), 105 more on pendulum-sat. docs/performance.md has
+    /// the figures.)
     first_sinusoid: Sinusoid<T>,
     /// Whether the spec has a sinusoid (`first_sinusoid` is its first).
     has_sinusoid: bool,
@@ -152,17 +153,16 @@ impl<T: Scalar, const N: usize> Disturbance<T, N> for SpecDisturbance<T> {
         // Summed from −0, the exact identity of + (−0 + v is v for every v,
         // +0 included, in each part of a dual number too): the sum of the
         // parts present, in the order above, with no `Option` around it.
-        let none = -T::zero();
-        let mut sum = none;
+        let mut sum = -T::zero();
         if let Some(c) = &self.constant {
             sum += Disturbance::<T, N>::value(c, t, x);
         }
         if let Some(r) = &self.ramp {
             sum += Disturbance::<T, N>::value(r, t, x);
         }
-        // Evaluated whether present or not (see `first_sinusoid`).
-        let first = Disturbance::<T, N>::value(&self.first_sinusoid, t, x);
-        sum += if self.has_sinusoid { first } else { none };
+        if self.has_sinusoid {
+            sum += Disturbance::<T, N>::value(&self.first_sinusoid, t, x);
+        }
         for s in &self.sinusoids {
             sum += Disturbance::<T, N>::value(s, t, x);
         }
