@@ -57,6 +57,7 @@ Examples:
   dobc run --config mine.toml --out out       a scenario from a file
   dobc verify pendulum-constant-disturbance   check Theorem 1 along the run
   dobc compare pendulum-tracking --observers ndo,eso,harmonic --out cmp
+  dobc compare arm-tracking --out cmp         the observers on the 3-state arm
   dobc reproduce --out out                    every scenario, figure and summary
   dobc sweep pendulum-sat --samples 400 --seed 7   Monte Carlo over x(0) and d
 

@@ -64,7 +64,8 @@ pub struct Metrics {
     pub max_u: f64,
     /// Σ|Δu| over the rows: the chattering index.
     pub total_variation_u: f64,
-    /// RMS of d̃ = d − d̂ over the rows with t > 5 s (no observer: `None`).
+    /// RMS of d̃ = d − d̂ over the rows with t > 5 s (no observer, or no
+    /// row after 5 s: `None`).
     pub rms_d_tilde_late: Option<f64>,
     /// max |d̃| over the rows with t ≥ 5 s.
     pub max_abs_d_tilde_late: Option<f64>,
@@ -173,6 +174,9 @@ impl MetricsSink {
             if m.rms_d_tilde_late.is_some() {
                 m.rms_d_tilde_late = Some((self.d_tilde_sq / n).sqrt());
             }
+        } else {
+            // No row after 5 s: no RMS to report (not 0).
+            m.rms_d_tilde_late = None;
         }
         m.settling_time = self.settle_candidate;
         m
@@ -304,4 +308,44 @@ impl RowSink for MetricsSink {
 fn is_state(name: &str) -> bool {
     name.strip_prefix('x')
         .is_some_and(|rest| !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()))
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    /// Rows of a 1-state loop with d̂ = 0 and d = 1 (so |d̃| = 1), every
+    /// 0.5 s from 0 to `t_end`.
+    fn metrics_to(t_end: f64) -> Metrics {
+        let names: Vec<String> = ["t", "x1", "x1_ref", "u", "d", "d_hat", "sigma", "d_lumped"]
+            .map(String::from)
+            .to_vec();
+        let mut m = MetricsSink::against(EstimateTarget::Disturbance);
+        m.columns(&names).unwrap();
+        let mut t = 0.0;
+        while t <= t_end {
+            m.row(&[
+                Some(t),
+                Some(0.0),
+                Some(0.0),
+                Some(0.0),
+                Some(1.0),
+                Some(0.0),
+                Some(0.0),
+                Some(1.0),
+            ])
+            .unwrap();
+            t += 0.5;
+        }
+        m.metrics()
+    }
+
+    #[test]
+    fn the_late_rms_of_d_tilde_is_none_without_a_row_after_5_s() {
+        // A run that ended at 3 s has no row with t > 5 s: no RMS, not 0.
+        assert_eq!(metrics_to(3.0).rms_d_tilde_late, None);
+        // One that reached 8 s has six such rows, each with |d~| = 1.
+        assert_eq!(metrics_to(8.0).rms_d_tilde_late, Some(1.0));
+    }
 }
