@@ -107,18 +107,18 @@ impl<T: Scalar, V: LoopVisitor<T>> PaperVisitor<T> for V {
 }
 
 /// [`with_closed_loop`] for a [`PaperVisitor`]: the pendulum's and the
-/// gyro's loops; another plant is an error naming `plant.kind`.
+/// gyro's loops, with the same checks; another plant is an error naming
+/// `plant.kind`.
 #[cfg_attr(not(feature = "verify"), allow(dead_code))]
 pub(crate) fn with_paper_loop<T: Scalar, V: PaperVisitor<T>>(
     spec: &ScenarioSpec,
     visitor: V,
     what: &str,
 ) -> Result<V::Output, ScenarioError> {
-    let settings = settings::<T>(spec)?;
-    crate::sampled_parts::<T>(spec)?;
-    match paper_plant::<T>(spec)? {
-        Some(plant) => Parts::new(spec, settings, visitor)?.with_paper_plant(plant),
-        None => Err(ScenarioError::invalid(
+    let settings = checked_settings::<T>(spec)?;
+    match plant::<T>(spec)? {
+        BuiltPlant::Paper(plant) => Parts::new(spec, settings, visitor)?.with_paper_plant(plant),
+        BuiltPlant::Arm(_) => Err(ScenarioError::invalid(
             "plant.kind",
             format!(
                 "\"{}\" has {} states; {what} is for the 2-state plants (pendulum, gyro)",
@@ -129,8 +129,46 @@ pub(crate) fn with_paper_loop<T: Scalar, V: PaperVisitor<T>>(
     }
 }
 
-/// The spec's plant when it is the pendulum or the gyro.
-fn paper_plant<T: Scalar>(spec: &ScenarioSpec) -> Result<Option<SpecPlant<T>>, ScenarioError> {
+/// Builds the scenario's closed loop in scalar type `T`, at its plant's
+/// state size ([`PlantSpec::state_size`]: 2 for the pendulum and the gyro,
+/// 3 for the arm), and hands it to `visitor`. Every value is checked first;
+/// a bad one is an error naming its key (a vector of the wrong length
+/// names it too: `x0`, `observer.l`, `controller.c`, …).
+pub fn with_closed_loop<T: Scalar, V: LoopVisitor<T>>(
+    spec: &ScenarioSpec,
+    visitor: V,
+) -> Result<V::Output, ScenarioError> {
+    let settings = checked_settings::<T>(spec)?;
+    match plant::<T>(spec)? {
+        BuiltPlant::Paper(plant) => Parts::new(spec, settings, visitor)?.with_paper_plant(plant),
+        BuiltPlant::Arm(plant) => Parts::<_, _, 3>::new(spec, settings, visitor)?.with_chain_plant(plant),
+    }
+}
+
+/// The checks every loop's build starts with, in this order: the run
+/// settings (returned), the sampling, and d̂(0).
+fn checked_settings<T: Scalar>(spec: &ScenarioSpec) -> Result<RunSettings<T>, ScenarioError> {
+    let settings = settings::<T>(spec)?;
+    crate::sampled_parts::<T>(spec)?;
+    if !spec.d_hat0.is_finite() {
+        return Err(ScenarioError::invalid(
+            "d_hat0",
+            format!("{} is not finite", spec.d_hat0),
+        ));
+    }
+    Ok(settings)
+}
+
+/// A built-in plant of the spec, by state size.
+enum BuiltPlant<T: Scalar> {
+    /// The pendulum or the gyro (2 states).
+    Paper(SpecPlant<T>),
+    /// The arm (3 states).
+    Arm(SingleLinkArm<T>),
+}
+
+/// The spec's plant, its parameters checked (an error under `plant`).
+fn plant<T: Scalar>(spec: &ScenarioSpec) -> Result<BuiltPlant<T>, ScenarioError> {
     let plant_error = |e| ScenarioError::parameter("plant", e);
     Ok(match spec.plant {
         PlantSpec::Pendulum {
@@ -145,7 +183,7 @@ fn paper_plant<T: Scalar>(spec: &ScenarioSpec) -> Result<Option<SpecPlant<T>>, S
                 pole_mass: lit(pole_mass),
                 half_length: lit(half_length),
             };
-            Some(SpecPlant::Pendulum(InvertedPendulum::new(p).map_err(plant_error)?))
+            BuiltPlant::Paper(SpecPlant::Pendulum(InvertedPendulum::new(p).map_err(plant_error)?))
         }
         PlantSpec::Gyro { alpha_sq, c1, c2 } => {
             let p = GyroParameters {
@@ -153,35 +191,8 @@ fn paper_plant<T: Scalar>(spec: &ScenarioSpec) -> Result<Option<SpecPlant<T>>, S
                 c1: lit(c1),
                 c2: lit(c2),
             };
-            Some(SpecPlant::Gyro(Gyro::new(p).map_err(plant_error)?))
+            BuiltPlant::Paper(SpecPlant::Gyro(Gyro::new(p).map_err(plant_error)?))
         }
-        PlantSpec::Arm { .. } => None,
-    })
-}
-
-/// Builds the scenario's closed loop in scalar type `T`, at its plant's
-/// state size ([`PlantSpec::state_size`]: 2 for the pendulum and the gyro,
-/// 3 for the arm), and hands it to `visitor`. Every value is checked first;
-/// a bad one is an error naming its key (a vector of the wrong length
-/// names it too: `x0`, `observer.l`, `controller.c`, …).
-pub fn with_closed_loop<T: Scalar, V: LoopVisitor<T>>(
-    spec: &ScenarioSpec,
-    visitor: V,
-) -> Result<V::Output, ScenarioError> {
-    let settings = settings::<T>(spec)?;
-    crate::sampled_parts::<T>(spec)?;
-    if !spec.d_hat0.is_finite() {
-        return Err(ScenarioError::invalid(
-            "d_hat0",
-            format!("{} is not finite", spec.d_hat0),
-        ));
-    }
-    if let Some(plant) = paper_plant::<T>(spec)? {
-        return Parts::new(spec, settings, visitor)?.with_paper_plant(plant);
-    }
-    let plant_error = |e| ScenarioError::parameter("plant", e);
-    match spec.plant {
-        PlantSpec::Pendulum { .. } | PlantSpec::Gyro { .. } => unreachable!("built by paper_plant above"),
         PlantSpec::Arm {
             rotor_inertia,
             link_mass,
@@ -208,10 +219,9 @@ pub fn with_closed_loop<T: Scalar, V: LoopVisitor<T>>(
                 torque_constant: lit(torque_constant),
                 gravity: lit(gravity),
             };
-            let plant = SingleLinkArm::new(p).map_err(plant_error)?;
-            Parts::<_, _, 3>::new(spec, settings, visitor)?.with_chain_plant(plant)
+            BuiltPlant::Arm(SingleLinkArm::new(p).map_err(plant_error)?)
         }
-    }
+    })
 }
 
 fn settings<T: Scalar>(spec: &ScenarioSpec) -> Result<RunSettings<T>, ScenarioError> {

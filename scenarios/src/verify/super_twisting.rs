@@ -373,6 +373,9 @@ pub fn verify_super_twisting_scenario<const NS: usize>(
             "it uses the adaptive integrator; the trajectory check is for fixed-step RK4",
         ));
     };
+    // c's length and entries are checked here, before the run; the visit
+    // converts it at the loop's state size.
+    vector_from_slice::<NS>("controller.c", c)?;
     let mut build = spec.clone();
     if let Some(t_end) = options.t_end {
         build.t_end = t_end;
@@ -381,10 +384,7 @@ pub fn verify_super_twisting_scenario<const NS: usize>(
         &build,
         Visit::<NS> {
             name: &spec.name,
-            c: {
-                vector_from_slice::<NS>("controller.c", c)?;
-                c
-            },
+            c,
             k1: options.k1.unwrap_or(*k1),
             k2: options.k2.unwrap_or(*k2),
             min_gain: *min_gain,

@@ -73,3 +73,25 @@ fn with_sign_switching_the_claim_is_tested_everywhere_along_the_run() {
     assert_eq!(r.paper.outside_layer, 3001, "{r}");
     assert!(r.paper.holds() && r.corrected.holds(), "{r}");
 }
+
+/// The Theorem 2 check builds its loop with the runner's checks: a
+/// non-finite d̂(0) is refused naming `d_hat0`, and the arm (3 states, no
+/// 2-state Δf) naming `plant.kind`.
+#[test]
+fn the_theorem2_check_refuses_what_the_runner_refuses() {
+    use dobc_scenarios::ScenarioError;
+    use dobc_scenarios::verify::VerifyError;
+    let key_of = |e: VerifyError| match e {
+        VerifyError::Scenario(ScenarioError::Invalid { key, .. }) => key,
+        other => panic!("expected an invalid scenario value, got {other}"),
+    };
+    let mut spec = canonical("pendulum-adaptive").unwrap();
+    spec.d_hat0 = f64::NAN;
+    let e = verify_adaptive_scenario(&spec, &VerifyOptions::default()).unwrap_err();
+    assert_eq!(key_of(e), "d_hat0");
+    let mut arm = canonical("arm-tracking").unwrap();
+    arm.controller = canonical("pendulum-adaptive").unwrap().controller;
+    arm.truth.model_error = dobc_scenarios::ModelErrorSpec::None;
+    let e = verify_adaptive_scenario(&arm, &VerifyOptions::default()).unwrap_err();
+    assert_eq!(key_of(e), "plant.kind");
+}
