@@ -1,6 +1,6 @@
 //! The closed loop: true plant, observer, controller and reference as one ODE.
 
-use crate::kernel::{StagePoint, evaluate_stage, name_the_terms};
+use crate::kernel::{StagePoint, StageTime, evaluate_stage, name_the_terms};
 use crate::{
     Controller, DisturbanceObserver, EvalError, LoopOutput, OdeState, Rate, Reference, Scalar, System, TruePlant,
     VectorFields,
@@ -162,27 +162,37 @@ where
 {
     type State = LoopState<T, N, O::State, C::State>;
     type Output = LoopOutput<T, N>;
+    type TimeTerms = StageTime<T, N>;
+
+    #[inline(always)]
+    fn rate(&self, t: T, s: &Self::State) -> Result<Rate<Self::State, Self::Output>, EvalError> {
+        self.rate_at(t, &self.time_terms(t), s)
+    }
+
+    /// x_d(t), ẋ_d(t), and d(t) when it depends on t alone.
+    #[inline(always)]
+    fn time_terms(&self, t: T) -> StageTime<T, N> {
+        StageTime::new(&self.plant, &self.reference, t)
+    }
 
     // The per-stage evaluation: inlined into the integrator's stages, which
     // measurably cuts the composed loop's cost (see the closed_loop bench).
     #[inline(always)]
-    fn rate(&self, t: T, s: &Self::State) -> Result<Rate<Self::State, Self::Output>, EvalError> {
+    fn rate_at(
+        &self,
+        t: T,
+        time: &StageTime<T, N>,
+        s: &Self::State,
+    ) -> Result<Rate<Self::State, Self::Output>, EvalError> {
         let x = &s.x;
         let point = StagePoint {
-            t,
+            time,
             seen: x,
             truth_at: None,
             observer: &s.observer,
             controller: &s.controller,
         };
-        let stage = evaluate_stage(
-            &self.plant,
-            &self.observer,
-            &self.controller,
-            &self.reference,
-            point,
-            |u| Ok((u, ())),
-        )?;
+        let stage = evaluate_stage(&self.plant, &self.observer, &self.controller, point, |u| Ok((u, ())))?;
         let u = stage.applied;
         // One test for all: a NaN or an infinity in u or any ẋᵢ makes their
         // sum non-finite (a sum of finite values that overflows is checked

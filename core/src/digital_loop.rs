@@ -2,7 +2,7 @@
 //! observer and controller evaluated once a sample, u held in between
 //! through an actuator with limits (method §11).
 
-use crate::kernel::{StagePoint, evaluate_stage, name_the_terms};
+use crate::kernel::{StagePoint, StageTime, evaluate_stage, name_the_terms};
 use crate::{
     Actuator, ClosedLoop, Controller, DisturbanceObserver, EvalError, GaussianNoise, LoopOutput, Measurement,
     ParameterError, Plant, Reference, Sample, SampledState, SampledSystem, Scalar, ToScalar, TruePlant, VectorFields,
@@ -152,8 +152,9 @@ where
         let lp = &self.closed_loop;
         let mut noise = q.noise.clone();
         let x_m = self.measurement.measure(x, &mut noise);
+        let time = StageTime::new(&lp.plant, &lp.reference, t);
         let point = StagePoint {
-            t,
+            time: &time,
             seen: &x_m,
             // Exact measurement gives x_m = x, and the terms at x_m serve
             // the truth.
@@ -170,7 +171,7 @@ where
             let limited = self.actuator.apply(u, q.last_output, period);
             Ok((if self.delay { q.queued } else { limited }, limited))
         };
-        let stage = evaluate_stage(&lp.plant, &lp.observer, &lp.controller, &lp.reference, point, actuate)?;
+        let stage = evaluate_stage(&lp.plant, &lp.observer, &lp.controller, point, actuate)?;
         let named = |e: EvalError| name_the_terms(e, stage.terms.clone(), t, x_m);
         let observer = lp
             .observer

@@ -50,13 +50,42 @@ pub struct LoopOutput<T: Scalar, const N: usize> {
     pub d_lumped: T,
 }
 
-/// Where one stage is evaluated: the time, the x the observer and
-/// controller see, the true x where it differs, and the observer's and
-/// controller's states.
+/// What a stage of the loop needs of t alone: the time, the reference
+/// x_d(t), ẋ_d(t), and the disturbance d(t) when it does not depend on x
+/// ([`TruePlant::disturbance_at_time`]). Evaluated once per stage time and
+/// shared by the stages at that time: RK4's two stages at t + h/2, and a
+/// step's last stage with the next step's first ([`crate::System::rate_at`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StageTime<T: Scalar, const N: usize> {
+    /// The time.
+    pub t: T,
+    /// x_d and ẋ_d at t.
+    pub reference: ReferencePoint<T, N>,
+    /// d(t) when d depends on t alone, else `None` (then each stage
+    /// evaluates d at its own x).
+    pub disturbance: Option<T>,
+}
+
+impl<T: Scalar, const N: usize> StageTime<T, N> {
+    /// The terms of t alone of the loop of `plant` and `reference`, at `t`.
+    #[inline(always)]
+    pub fn new<P: TruePlant<T, N>, R: Reference<T, N>>(plant: &P, reference: &R, t: T) -> Self {
+        Self {
+            t,
+            reference: reference.at(t),
+            disturbance: plant.disturbance_at_time(t),
+        }
+    }
+}
+
+/// Where one stage is evaluated: the time (with its terms of t alone),
+/// the x the observer and controller see, the true x where it differs, and
+/// the observer's and controller's states.
 #[derive(Debug, Clone, Copy)]
 pub struct StagePoint<'a, T: Scalar, const N: usize, OS, CS> {
-    /// The time of the evaluation (an integrator stage time, or t_k).
-    pub t: T,
+    /// The time of the evaluation (an integrator stage time, or t_k) and
+    /// what the stage needs of it alone.
+    pub time: &'a StageTime<T, N>,
     /// The x the observer and the controller see: the true x in the
     /// continuous loop, the measured x_m in the digital one.
     pub seen: &'a SVector<T, N>,
@@ -128,12 +157,13 @@ pub type TermsOf<T, const N: usize, P> = <<P as TruePlant<T, N>>::Nominal as Pla
 /// The [`Stage`] of plant `P` and controller `C`, with actuation `A`.
 pub type StageOf<T, const N: usize, P, C, A> = Stage<T, N, TermsOf<T, N, P>, <C as Controller<T, N>>::State, A>;
 
-/// Evaluates one stage of the loop of `plant`, `observer`, `controller`
-/// and `reference` at `point`:
+/// Evaluates one stage of the loop of `plant`, `observer` and `controller`
+/// at `point` (whose [`StageTime`] carries the reference's x_d, ẋ_d):
 ///
 /// 1. what does not depend on u: the nominal terms f, g1, g2 at the seen
-///    x, the reference x_d, ẋ_d at t, and the truth's d, Δf, Δu at the true
-///    x ([`TruePlant::exogenous`]);
+///    x, and the truth's d, Δf, Δu at the true x
+///    ([`TruePlant::exogenous_given`]), with x_d, ẋ_d and a d of t alone
+///    taken from `point.time`;
 /// 2. the observer's estimate d̂, λ at the seen x;
 /// 3. the controller's u, σ and state rate at the seen x;
 /// 4. `actuate(u)`: the applied u and whatever the caller keeps from
@@ -148,11 +178,10 @@ pub type StageOf<T, const N: usize, P, C, A> = Stage<T, N, TermsOf<T, N, P>, <C 
 /// (the continuous loop checks u and ẋ together, the digital loop the
 /// command before its actuator).
 #[inline(always)]
-pub fn evaluate_stage<T, const N: usize, P, O, C, R, A>(
+pub fn evaluate_stage<T, const N: usize, P, O, C, A>(
     plant: &P,
     observer: &O,
     controller: &C,
-    reference: &R,
     point: StagePoint<'_, T, N, O::State, C::State>,
     actuate: impl FnOnce(T) -> Result<(T, A), EvalError>,
 ) -> Result<StageOf<T, N, P, C, A>, EvalError>
@@ -161,17 +190,20 @@ where
     P: TruePlant<T, N>,
     O: DisturbanceObserver<T, N>,
     C: Controller<T, N>,
-    R: Reference<T, N>,
 {
     let StagePoint {
-        t, seen: x, truth_at, ..
+        time,
+        seen: x,
+        truth_at,
+        ..
     } = point;
+    let t = time.t;
     let terms = plant.nominal().terms(x);
-    // Everything that does not depend on u first: the reference and the
-    // truth's d, Δf, Δu (their transcendental functions run together,
-    // ahead of the checks below).
-    let reference = reference.at(t);
-    let exogenous = plant.exogenous(t, truth_at.unwrap_or(x));
+    // Everything that does not depend on u first: the truth's d, Δf, Δu
+    // (their transcendental functions run together, ahead of the checks
+    // below); the reference and a d of t alone come evaluated.
+    let reference = time.reference;
+    let exogenous = plant.exogenous_given(time.disturbance, t, truth_at.unwrap_or(x));
     // The diagnosis of an error runs on the cold path only, from copies:
     // the hot path keeps the terms and x in registers.
     let estimate = match observer.estimate(t, x, &terms, point.observer) {

@@ -34,6 +34,8 @@
 //! impl System<f64> for Decay {
 //!     type State = Vector1<f64>;
 //!     type Output = ();
+//!     type TimeTerms = ();
+//!     fn time_terms(&self, _t: f64) {}
 //!     fn rate(&self, _t: f64, y: &Vector1<f64>) -> Result<Rate<Vector1<f64>, ()>, EvalError> {
 //!         Ok(Rate { derivative: -y, output: () })
 //!     }
@@ -96,7 +98,7 @@ pub use dormand_prince::{DORMAND_PRINCE_45, DormandPrince45, DormandPrinceSteppe
 pub use embedded_rk::{EmbeddedStepper, ErrorEstimate, Solution, StepRule, Tableau, Weights};
 pub use error::{EvalError, ParameterError, SimError, require_finite, require_non_negative, require_positive};
 pub use hurwitz::{HurwitzError, routh_hurwitz};
-pub use kernel::{LoopOutput, Stage, StageOf, StagePoint, TermsOf, evaluate_stage};
+pub use kernel::{LoopOutput, Stage, StageOf, StagePoint, StageTime, TermsOf, evaluate_stage};
 pub use measurement::Measurement;
 pub use noise::GaussianNoise;
 pub use observer::{DisturbanceObserver, Estimate};

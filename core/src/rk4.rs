@@ -48,18 +48,33 @@ impl Rk4 {
         k1: &S::State,
         h: T,
     ) -> Result<S::State, EvalError> {
+        let end = system.time_terms(t + h);
+        self.step_from_to(system, t, y, k1, h, &end)
+    }
+
+    /// [`Rk4::step_from`] with the terms of t alone at the step's end,
+    /// `end = system.time_terms(t + h)`, evaluated by the caller (who can
+    /// hand them on to the next step's first stage, at the same time). The
+    /// two stages at t + h/2 share one [`System::time_terms`]; so every
+    /// step evaluates them twice (at t + h/2 and t + h) instead of at each
+    /// of its four stages.
+    #[inline(always)]
+    pub fn step_from_to<T: Scalar, S: System<T>>(
+        &self,
+        system: &S,
+        t: T,
+        y: &S::State,
+        k1: &S::State,
+        h: T,
+        end: &S::TimeTerms,
+    ) -> Result<S::State, EvalError> {
         let half = h * lit::<T>(0.5);
-        let k2 = system.rate(t + half, &offset(y, half, k1))?.derivative;
-        let k3 = system.rate(t + half, &offset(y, half, &k2))?.derivative;
-        let k4 = system.rate(t + h, &offset(y, h, &k3))?.derivative;
-        let sixth = h / lit::<T>(6.0);
-        let third = h / lit::<T>(3.0);
-        let mut next = y.clone();
-        next.add_scaled(sixth, k1);
-        next.add_scaled(third, &k2);
-        next.add_scaled(third, &k3);
-        next.add_scaled(sixth, &k4);
-        Ok(next)
+        let mid_t = t + half;
+        let mid = system.time_terms(mid_t);
+        let k2 = system.rate_at(mid_t, &mid, &offset(y, half, k1))?.derivative;
+        let k3 = system.rate_at(mid_t, &mid, &offset(y, half, &k2))?.derivative;
+        let k4 = system.rate_at(t + h, end, &offset(y, h, &k3))?.derivative;
+        Ok(combine(y, h, k1, &k2, &k3, &k4))
     }
 }
 
@@ -88,12 +103,19 @@ pub fn rk4_step_with<T: Scalar, S: OdeState<T>>(
     let k2 = rate(t + half, &offset(y, half, k1))?;
     let k3 = rate(t + half, &offset(y, half, &k2))?;
     let k4 = rate(t + h, &offset(y, h, &k3))?;
+    Ok(combine(y, h, k1, &k2, &k3, &k4))
+}
+
+/// y + h/6 (k1 + 2 k2 + 2 k3 + k4), in the order the records are made
+/// with: y + (h/6) k1 + (h/3) k2 + (h/3) k3 + (h/6) k4.
+#[inline(always)]
+fn combine<T: Scalar, S: OdeState<T>>(y: &S, h: T, k1: &S, k2: &S, k3: &S, k4: &S) -> S {
     let sixth = h / lit::<T>(6.0);
     let third = h / lit::<T>(3.0);
     let mut next = y.clone();
     next.add_scaled(sixth, k1);
-    next.add_scaled(third, &k2);
-    next.add_scaled(third, &k3);
-    next.add_scaled(sixth, &k4);
-    Ok(next)
+    next.add_scaled(third, k2);
+    next.add_scaled(third, k3);
+    next.add_scaled(sixth, k4);
+    next
 }

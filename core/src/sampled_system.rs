@@ -75,6 +75,10 @@ pub struct Held<'a, S, H> {
 impl<T: Scalar, S: SampledSystem<T>> System<T> for Held<'_, S, S::Hold> {
     type State = S::Continuous;
     type Output = ();
+    type TimeTerms = ();
+
+    #[inline(always)]
+    fn time_terms(&self, _t: T) {}
 
     #[inline(always)]
     fn rate(&self, t: T, state: &S::Continuous) -> Result<Rate<S::Continuous, ()>, EvalError> {

@@ -418,15 +418,22 @@ where
         }
     };
     let mut y = y0;
+    // The terms of t alone at the step's first stage: those of the step
+    // before's last stage when the two times are the same number (always,
+    // when t_{n+1} − t_n is exact; see `Rk4::step_from_to`), else new.
+    let mut at_t = system.time_terms(time(0));
     for n in 0..n_steps {
         let t = time(n);
-        let first = match system.rate(t, &y) {
+        let first = match system.rate_at(t, &at_t, &y) {
             Ok(r) => r,
             Err(e) => return rows.fail(e.into(), output_of(system)),
         };
         rows.push(t, &y, &first.output, ())?;
         let t_next = time(n + 1);
-        let next = match Rk4.step_from(system, t, &y, &first.derivative, t_next - t) {
+        let h = t_next - t;
+        let end_t = t + h;
+        let end = system.time_terms(end_t);
+        let next = match Rk4.step_from_to(system, t, &y, &first.derivative, h, &end) {
             Ok(next) => next,
             Err(e) => return rows.fail(e.into(), output_of(system)),
         };
@@ -434,6 +441,11 @@ where
             return rows.fail(SimError::NonFiniteState { t: to_f64(t_next) }, output_of(system));
         }
         y = next;
+        at_t = if end_t == t_next {
+            end
+        } else {
+            system.time_terms(t_next)
+        };
     }
     Ok((settings.t_end, y, n_steps, 4 * n_steps))
 }

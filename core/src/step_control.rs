@@ -133,6 +133,8 @@ pub struct AcceptedStep<T, S, O> {
 /// impl System<f64> for Decay {
 ///     type State = Vector1<f64>;
 ///     type Output = ();
+///     type TimeTerms = ();
+///     fn time_terms(&self, _t: f64) {}
 ///     fn rate(&self, _t: f64, y: &Vector1<f64>) -> Result<Rate<Vector1<f64>, ()>, EvalError> {
 ///         Ok(Rate { derivative: -y, output: () })
 ///     }

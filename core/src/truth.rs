@@ -11,6 +11,18 @@ use nalgebra::SVector;
 pub trait Disturbance<T: Scalar, const N: usize> {
     /// The disturbance at time `t` and state `x`.
     fn value(&self, t: T, x: &SVector<T, N>) -> T;
+
+    /// d(t) when d depends on t alone, else `None` (the provided method:
+    /// a disturbance that does not say is taken to depend on x). When it
+    /// is `Some(v)`, `v` must equal `value(t, x)` bit for bit for every x:
+    /// the closed loop then evaluates d once per stage time and shares it
+    /// between the integrator's stages at that time
+    /// ([`crate::StageTime`]).
+    #[inline]
+    fn time_only(&self, t: T) -> Option<T> {
+        let _ = t;
+        None
+    }
 }
 
 /// A modelling error Δf(x) (eq. 20).
@@ -138,6 +150,24 @@ pub trait TruePlant<T: Scalar, const N: usize> {
     /// d, Δf and Δu at (t, x).
     fn exogenous(&self, t: T, x: &SVector<T, N>) -> Exogenous<T, N>;
 
+    /// The disturbance d(t) when it depends on t alone
+    /// ([`Disturbance::time_only`]), else `None` (the provided method).
+    #[inline]
+    fn disturbance_at_time(&self, t: T) -> Option<T> {
+        let _ = t;
+        None
+    }
+
+    /// [`TruePlant::exogenous`] at (t, x), given `d_t`, the
+    /// [`TruePlant::disturbance_at_time`] at the same t: the same values, bit
+    /// for bit, without evaluating d again when `d_t` has it. The provided
+    /// method ignores `d_t`.
+    #[inline(always)]
+    fn exogenous_given(&self, d_t: Option<T>, t: T, x: &SVector<T, N>) -> Exogenous<T, N> {
+        let _ = d_t;
+        self.exogenous(t, x)
+    }
+
     /// The true ẋ for input `u`, given the nominal terms and the exogenous
     /// part already evaluated at the same (t, x).
     fn apply(
@@ -221,8 +251,21 @@ where
 
     #[inline(always)]
     fn exogenous(&self, t: T, x: &SVector<T, N>) -> Exogenous<T, N> {
+        self.exogenous_given(None, t, x)
+    }
+
+    #[inline]
+    fn disturbance_at_time(&self, t: T) -> Option<T> {
+        self.disturbance.time_only(t)
+    }
+
+    #[inline(always)]
+    fn exogenous_given(&self, d_t: Option<T>, t: T, x: &SVector<T, N>) -> Exogenous<T, N> {
         Exogenous {
-            disturbance: self.disturbance.value(t, x),
+            disturbance: match d_t {
+                Some(d) => d,
+                None => self.disturbance.value(t, x),
+            },
             model_error: if self.model_error.is_zero() {
                 SVector::zeros()
             } else {

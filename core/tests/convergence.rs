@@ -37,6 +37,8 @@ struct ExpSin;
 impl System<f64> for ExpSin {
     type State = Vector1<f64>;
     type Output = ();
+    type TimeTerms = ();
+    fn time_terms(&self, _t: f64) {}
     fn rate(&self, t: f64, y: &Vector1<f64>) -> Result<Rate<Vector1<f64>, ()>, EvalError> {
         Ok(Rate {
             derivative: Vector1::new(y[0] * t.cos()),
@@ -52,6 +54,8 @@ struct Tangent;
 impl System<f64> for Tangent {
     type State = Vector1<f64>;
     type Output = ();
+    type TimeTerms = ();
+    fn time_terms(&self, _t: f64) {}
     fn rate(&self, _t: f64, y: &Vector1<f64>) -> Result<Rate<Vector1<f64>, ()>, EvalError> {
         Ok(Rate {
             derivative: Vector1::new(1.0 + y[0] * y[0]),
@@ -65,6 +69,8 @@ struct Decay;
 impl System<f64> for Decay {
     type State = Vector1<f64>;
     type Output = ();
+    type TimeTerms = ();
+    fn time_terms(&self, _t: f64) {}
     fn rate(&self, _t: f64, y: &Vector1<f64>) -> Result<Rate<Vector1<f64>, ()>, EvalError> {
         Ok(Rate {
             derivative: -y,

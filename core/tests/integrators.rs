@@ -10,6 +10,8 @@ struct ExpSin;
 impl System<f64> for ExpSin {
     type State = Vector1<f64>;
     type Output = ();
+    type TimeTerms = ();
+    fn time_terms(&self, _t: f64) {}
     fn rate(&self, t: f64, y: &Vector1<f64>) -> Result<Rate<Vector1<f64>, ()>, EvalError> {
         Ok(Rate {
             derivative: y * t.cos(),
@@ -26,6 +28,8 @@ struct Oscillator {
 impl System<f64> for Oscillator {
     type State = Vector2<f64>;
     type Output = ();
+    type TimeTerms = ();
+    fn time_terms(&self, _t: f64) {}
     fn rate(&self, _t: f64, y: &Vector2<f64>) -> Result<Rate<Vector2<f64>, ()>, EvalError> {
         Ok(Rate {
             derivative: Vector2::new(y[1], -self.omega * self.omega * y[0]),
@@ -226,6 +230,8 @@ struct FailingExpSin {
 impl System<f64> for FailingExpSin {
     type State = Vector1<f64>;
     type Output = f64;
+    type TimeTerms = ();
+    fn time_terms(&self, _t: f64) {}
     fn rate(&self, t: f64, y: &Vector1<f64>) -> Result<Rate<Vector1<f64>, f64>, EvalError> {
         if t > self.fails.0 && t < self.fails.1 {
             return Err(EvalError::component("test", "refuses this time", t, y));

@@ -13,6 +13,10 @@ impl<T: Scalar, const N: usize> Disturbance<T, N> for ZeroDisturbance {
     fn value(&self, _t: T, _x: &SVector<T, N>) -> T {
         T::zero()
     }
+    #[inline]
+    fn time_only(&self, _t: T) -> Option<T> {
+        Some(T::zero())
+    }
 }
 
 /// d = d0, the constant disturbance of Section 3 (ḋ = 0, eq. 3).
@@ -31,6 +35,10 @@ impl<T: Scalar, const N: usize> Disturbance<T, N> for ConstantDisturbance<T> {
     #[inline]
     fn value(&self, _t: T, _x: &SVector<T, N>) -> T {
         self.0
+    }
+    #[inline]
+    fn time_only(&self, _t: T) -> Option<T> {
+        Some(self.0)
     }
 }
 
@@ -61,6 +69,10 @@ impl<T: Scalar, const N: usize> Disturbance<T, N> for Sinusoid<T> {
     fn value(&self, t: T, _x: &SVector<T, N>) -> T {
         self.amplitude * (self.omega * t + self.phase).sin()
     }
+    #[inline]
+    fn time_only(&self, t: T) -> Option<T> {
+        Some(Disturbance::<T, N>::value(self, t, &SVector::zeros()))
+    }
 }
 
 /// d = slope · t: a ramp (beyond the paper), the disturbance the NDO lags
@@ -82,6 +94,10 @@ impl<T: Scalar, const N: usize> Disturbance<T, N> for Ramp<T> {
     #[inline]
     fn value(&self, t: T, _x: &SVector<T, N>) -> T {
         self.slope * t
+    }
+    #[inline]
+    fn time_only(&self, t: T) -> Option<T> {
+        Some(self.slope * t)
     }
 }
 
@@ -148,6 +164,11 @@ impl<T: Scalar, const N: usize, A: Disturbance<T, N>, B: Disturbance<T, N>> Dist
     #[inline]
     fn value(&self, t: T, x: &SVector<T, N>) -> T {
         self.0.value(t, x) + self.1.value(t, x)
+    }
+    /// a(t) + b(t) when both depend on t alone (the same sum as `value`).
+    #[inline]
+    fn time_only(&self, t: T) -> Option<T> {
+        Some(self.0.time_only(t)? + self.1.time_only(t)?)
     }
 }
 

@@ -47,11 +47,9 @@ pub struct SpecDisturbance<T> {
     ramp: Option<Ramp<T>>,
     /// The first sinusoid, held inline (a zero one, A = ω = φ = 0, when
     /// the spec has none; then not evaluated): 24 instructions a step less
-    /// than in the `Vec` on pendulum-tracking. (Evaluated without the
-    /// branch, its sin is shared by RK4's two stages at t + h/2, as in a
-    /// typed loop, 100 less again; but then every spec without a sinusoid
-    /// pays for sin(0), 105 more on pendulum-sat. docs/performance.md has
-    /// the figures.)
+    /// than in the `Vec` on pendulum-tracking. (A spec without a term of
+    /// x shares its whole d between the stages at one time through
+    /// `Disturbance::time_only`; docs/performance.md has the figures.)
     first_sinusoid: Sinusoid<T>,
     /// Whether the spec has a sinusoid (`first_sinusoid` is its first).
     has_sinusoid: bool,
@@ -147,7 +145,47 @@ impl<T: Scalar> ToScalar for SpecDisturbance<T> {
     }
 }
 
+impl<T: Scalar> SpecDisturbance<T> {
+    /// The sum of the terms of t alone present (constants, ramps,
+    /// sinusoids, in `value`'s order), from −0: `value` itself when the
+    /// spec has no term of x.
+    #[inline(always)]
+    fn time_sum(&self, t: T) -> T {
+        let mut sum = -T::zero();
+        let x = SVector::<T, 1>::zeros();
+        if let Some(c) = &self.constant {
+            sum += Disturbance::<T, 1>::value(c, t, &x);
+        }
+        if let Some(r) = &self.ramp {
+            sum += Disturbance::<T, 1>::value(r, t, &x);
+        }
+        if self.has_sinusoid {
+            sum += Disturbance::<T, 1>::value(&self.first_sinusoid, t, &x);
+        }
+        for s in &self.sinusoids {
+            sum += Disturbance::<T, 1>::value(s, t, &x);
+        }
+        sum
+    }
+
+    /// Whether d depends on t alone (no A sin(x1 x2), no gyro forcing).
+    #[inline(always)]
+    fn is_time_only(&self) -> bool {
+        self.state_product.is_none() && self.gyro.is_empty()
+    }
+}
+
 impl<T: Scalar, const N: usize> Disturbance<T, N> for SpecDisturbance<T> {
+    /// The sum of the terms of t alone when there is no term of x.
+    #[inline]
+    fn time_only(&self, t: T) -> Option<T> {
+        if self.is_time_only() {
+            Some(self.time_sum(t))
+        } else {
+            None
+        }
+    }
+
     #[inline]
     fn value(&self, t: T, x: &SVector<T, N>) -> T {
         // Summed from −0, the exact identity of + (−0 + v is v for every v,

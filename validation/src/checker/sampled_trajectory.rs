@@ -69,7 +69,7 @@ use crate::checker::trajectory::{Chattering, WorstMargin, rounding_scale};
 use dobc_core::nalgebra::SVector;
 use dobc_core::{
     Controller, DigitalLoop, DigitalState, DisturbanceObserver, EvalError, Held, LoopOutput, LoopState, ParameterError,
-    Plant, Rate, Reference, Rk4, SampledState, SampledSystem, StagePoint, System, TruePlant, VectorFields,
+    Plant, Rate, Reference, Rk4, SampledState, SampledSystem, StagePoint, StageTime, System, TruePlant, VectorFields,
     evaluate_stage, require_positive,
 };
 use num_dual::Dual64;
@@ -217,21 +217,34 @@ where
 {
     type State = LoopState<Dual64, N, O::State, C::State>;
     type Output = LoopOutput<Dual64, N>;
+    type TimeTerms = StageTime<Dual64, N>;
+
+    fn time_terms(&self, t: Dual64) -> StageTime<Dual64, N> {
+        let lp = &self.digital.closed_loop;
+        StageTime::new(&lp.plant, &lp.reference, t)
+    }
 
     fn rate(&self, t: Dual64, s: &Self::State) -> Result<Rate<Self::State, Self::Output>, EvalError> {
+        self.rate_at(t, &self.time_terms(t), s)
+    }
+
+    fn rate_at(
+        &self,
+        t: Dual64,
+        time: &StageTime<Dual64, N>,
+        s: &Self::State,
+    ) -> Result<Rate<Self::State, Self::Output>, EvalError> {
         let lp = &self.digital.closed_loop;
         // The loop's stage at the current state (the estimate, σ and the
         // truth there), with the sample's u held in place of the command.
         let point = StagePoint {
-            t,
+            time,
             seen: &s.x,
             truth_at: None,
             observer: &s.observer,
             controller: &s.controller,
         };
-        let stage = evaluate_stage(&lp.plant, &lp.observer, &lp.controller, &lp.reference, point, |_| {
-            Ok((self.u, ()))
-        })?;
+        let stage = evaluate_stage(&lp.plant, &lp.observer, &lp.controller, point, |_| Ok((self.u, ())))?;
         let held_terms = lp.plant.nominal().terms(&self.x_measured);
         let observer = lp
             .observer
