@@ -128,7 +128,12 @@ impl<T: Scalar, const N: usize, S: SlidingSurface<T, N>> Controller<T, N> for Su
         (Vector1::zeros(), self.surface.initial_state(t0, x0, reference))
     }
 
-    #[inline]
+    // Inlined into the loop's stage, as eq. (14)'s is: out of line, its
+    // borrowed input keeps the stage's x, x_d and terms in memory in every
+    // loop that can run it, a run-time dispatched controller's other kinds
+    // too (measured: 241 instructions per RK4 step on pendulum-tracking's
+    // data-driven path, which runs eq. 14; docs/performance.md).
+    #[inline(always)]
     fn control<F: VectorFields<T, N>>(
         &self,
         input: &ControllerInput<'_, T, N, F>,

@@ -52,6 +52,7 @@ pub use spec::*;
 pub use spec_controller::{
     BuiltController, SpecAdaptive, SpecAdaptive10, SpecAdaptive10State, SpecAdaptive25, SpecAdaptive25State,
     SpecAdaptiveState, SpecBoundEstimator, SpecChainController, SpecController, SpecControllerState,
+    SpecStatefulController, SpecStaticState,
 };
 pub use spec_observer::{MAX_SPEC_OBSERVER_STATES, SpecObserver, SpecObserverState};
 pub use spec_plant::SpecPlant;

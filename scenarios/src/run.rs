@@ -27,10 +27,11 @@ pub type SpecTruth<T, P = SpecPlant<T>, Df = SpecModelError<T>> =
 /// The closed loop a scenario builds in scalar type `T` for any observer
 /// but the NDO: plant, observer and controller are chosen at run time
 /// ([`SpecPlant`], [`SpecObserver`], and `C`: [`SpecController`],
+/// [`SpecStatefulController`](crate::SpecStatefulController),
 /// [`SpecAdaptive10`](crate::SpecAdaptive10) or
 /// [`SpecAdaptive25`](crate::SpecAdaptive25)). With the NDO the observer is
 /// the typed [`dobc_observers::Ndo`] instead (the paper's loops, kept free of
-/// the observer's dispatch). So the runner compiles six loops per scalar
+/// the observer's dispatch). So the runner compiles eight loops per scalar
 /// type (two observer types × one per controller enum, by state size), not
 /// one per combination. (The arm's loops, of 3 states, are
 /// `ClosedLoop<3, SpecTruth<T, SingleLinkArm<T>, NoModelError>, _,
@@ -343,7 +344,7 @@ impl<T: Scalar, V: PaperVisitor<T>> Parts<'_, T, V, N> {
         let controller = controllers::spec_controller::<T>(&self.spec.controller)?;
         // The NDO keeps its own loop type: through `SpecObserver` its
         // dispatch costs the data-driven path 271 instructions per RK4 step
-        // (docs/performance.md); six loops per scalar instead of three.
+        // (docs/performance.md); eight loops per scalar instead of four.
         match observer {
             SpecObserver::Ndo(ndo) => {
                 check_observer_gain(ndo.gain(), &self.x0, truth.nominal())?;
@@ -362,7 +363,8 @@ impl<T: Scalar, V: PaperVisitor<T>> Parts<'_, T, V, N> {
         reference: SpecReference<T>,
     ) -> V::Output {
         match controller {
-            BuiltController::Small(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
+            BuiltController::Static(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
+            BuiltController::Stateful(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
             BuiltController::Adaptive10(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
             BuiltController::Adaptive25(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
         }
@@ -440,7 +442,9 @@ impl<O, C> RowRecorder<'_, O, C> {
         );
     }
 
-    /// Keeps the summary figures of one evaluated row.
+    /// Keeps the summary figures of one evaluated row (inlined into the
+    /// loop's step, as the typed recorders are).
+    #[inline(always)]
     fn account<T: Scalar, const NS: usize>(&mut self, t: T, x: &SVector<T, NS>, o: &LoopOutput<T, NS>) {
         let sm = &mut self.summary;
         sm.steps += 1;

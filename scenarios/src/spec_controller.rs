@@ -12,16 +12,21 @@
 //! dobc-validation read) are the typed controller's, bit for bit. The
 //! builders are in `controllers/`, one file per kind.
 //!
-//! The controllers come in three enums by the size of their state, so
-//! that a loop moves only its own kind's state: [`SpecController`] (at
-//! most one component: open loop, eq. 14 on the three surfaces,
-//! super-twisting), [`SpecAdaptive10`] (eq. 25 with 10 nodes: 21 or 23
-//! components) and [`SpecAdaptive25`] (25 nodes: 51 or 53). One enum of
-//! all of them would carry the largest state through every integrator
+//! The controllers come in four enums by the size of their state, so
+//! that a loop moves only its own kind's state: [`SpecController`] (no
+//! state: open loop, eq. 14 on the linear and the terminal surface),
+//! [`SpecStatefulController`] (one component: eq. 14 on the integral
+//! surface, super-twisting), [`SpecAdaptive10`] (eq. 25 with 10 nodes: 21
+//! or 23 components) and [`SpecAdaptive25`] (25 nodes: 51 or 53). One enum
+//! of all of them would carry the largest state through every integrator
 //! stage of every run: measured with callgrind on `pendulum-spec` of the
 //! instructions bench (`scenarios/benches/instructions.rs`), 17.2 M
-//! instructions with one enum against 10.4 M with the three, a third of
-//! the former in copying the unused bytes.
+//! instructions with one enum against 10.4 M with three. The static laws
+//! have an enum of their own because a state enum in the loop, even one
+//! whose variant is `()`, costs every stage its matches and copies:
+//! pendulum-tracking's data-driven path took 1 918.9 instructions per RK4
+//! step with the static and the one-component kinds in one enum, 1 813.9
+//! with them apart (docs/performance.md).
 
 use dobc_controllers::{
     AdaptiveSmcController, ErrorBoundLaw, InputBoundEstimator, InputBoundLaw, IntegralSurface, LinearSurface,
@@ -33,6 +38,8 @@ use dobc_core::{
     ControlAction, Controller, ControllerInput, EvalError, OdeState, ReferencePoint, Scalar, VectorFields, ZeroInput,
     to_f64,
 };
+
+use core::marker::PhantomData;
 
 use crate::adaptive::SpecApproximator;
 use crate::build::N;
@@ -275,20 +282,70 @@ dispatched_state! {
     }
 }
 
+/// The state of a [`SpecController`]: none. The static laws' `()`, as a
+/// marker of no size for the scalar type, so that the loop moves no state
+/// and matches no variant for it at a stage.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SpecStaticState<T>(PhantomData<T>);
+
+impl<T: Scalar> Slot<SpecStaticState<T>> for () {
+    #[inline]
+    fn pack(self) -> SpecStaticState<T> {
+        SpecStaticState(PhantomData)
+    }
+    #[inline]
+    fn view(_s: &SpecStaticState<T>) -> Option<&Self> {
+        Some(&())
+    }
+}
+
+/// No components, as `()`.
+impl<T: Scalar> OdeState<T> for SpecStaticState<T> {
+    #[inline]
+    fn add_scaled(&mut self, _a: T, _other: &Self) {}
+    #[inline]
+    fn zeroed(&self) -> Self {
+        *self
+    }
+    #[inline]
+    fn error_ratio(_: &Self, _: &Self, _: &Self, _: T, _: T) -> T {
+        T::zero()
+    }
+    #[inline]
+    fn is_finite(&self) -> bool {
+        true
+    }
+    #[inline]
+    fn dim(&self) -> usize {
+        0
+    }
+    fn for_each_component(&self, _f: &mut dyn FnMut(T)) {}
+}
+
 dispatched_controller! {
     [] [] N;
-    /// A controller a scenario file names for the paper's 2-state plants
-    /// whose state has at most one component, dispatched at run time (see
-    /// the module documentation).
+    /// A static control law a scenario file names for the paper's 2-state
+    /// plants (no state of its own), dispatched at run time (see the module
+    /// documentation).
     SpecController {
         /// u ≡ 0.
         OpenLoop(ZeroInput),
         /// Eq. (14) on the linear surface σ = cᵀe.
         Smc(SmcController<LinearSurface<T, N>, ReachingLaw<T>, T>),
-        /// Eq. (14) on the integral surface.
-        Ism(SmcController<IntegralSurface<T, N>, ReachingLaw<T>, T>),
         /// Eq. (14) on the nonsingular terminal surface.
         Ntsm(SmcController<NonsingularTerminalSurface<T>, ReachingLaw<T>, T>),
+    }
+    state SpecStaticState
+}
+
+dispatched_controller! {
+    [] [] N;
+    /// A controller with one state component a scenario file names for
+    /// the paper's 2-state plants, dispatched at run time (see the module
+    /// documentation).
+    SpecStatefulController {
+        /// Eq. (14) on the integral surface.
+        Ism(SmcController<IntegralSurface<T, N>, ReachingLaw<T>, T>),
         /// The super-twisting controller on the linear surface.
         Sta(SuperTwistingController<LinearSurface<T, N>, T>),
     }
@@ -363,13 +420,16 @@ dispatched_controller! {
     state SpecAdaptive25State
 }
 
-/// The controller of a scenario file, built: one of the three run-time
+/// The controller of a scenario file, built: one of the four run-time
 /// dispatched enums (see the module documentation). The runner builds one
 /// closed loop per variant.
 #[derive(Debug, Clone)]
 pub enum BuiltController<T: Scalar> {
-    /// At most one state component.
-    Small(SpecController<T>),
+    /// No state: open loop, eq. (14) on the linear or terminal surface.
+    Static(SpecController<T>),
+    /// One state component: eq. (14) on the integral surface,
+    /// super-twisting.
+    Stateful(SpecStatefulController<T>),
     /// Eq. (25), 10 nodes.
     Adaptive10(SpecAdaptive10<T>),
     /// Eq. (25), 25 nodes.

@@ -53,7 +53,7 @@ mod open_loop;
 mod smc;
 mod sta;
 
-use crate::spec_controller::{BuiltController, SpecChainController, SpecController};
+use crate::spec_controller::{BuiltController, SpecChainController, SpecController, SpecStatefulController};
 use crate::{ControllerSpec, ObserverDesign, ScenarioError, ScenarioSpec};
 use dobc_core::Scalar;
 
@@ -126,15 +126,14 @@ const MIN_GAIN: (&str, &str) = ("min_gain", "|c . g1(x)| below this is lost cont
 /// The run-time dispatched controller of `spec` for the paper's 2-state
 /// plants (one arm per kind).
 pub(crate) fn spec_controller<T: Scalar>(spec: &ControllerSpec) -> Result<BuiltController<T>, ScenarioError> {
-    let small = match spec {
-        ControllerSpec::OpenLoop => SpecController::OpenLoop(open_loop::build()),
-        ControllerSpec::Smc { .. } => SpecController::Smc(smc::build(spec)?),
-        ControllerSpec::Ism { .. } => SpecController::Ism(ism::build(spec)?),
-        ControllerSpec::Ntsm { .. } => SpecController::Ntsm(ntsm::build(spec)?),
-        ControllerSpec::Sta { .. } => SpecController::Sta(sta::build(spec)?),
+    Ok(match spec {
+        ControllerSpec::OpenLoop => BuiltController::Static(SpecController::OpenLoop(open_loop::build())),
+        ControllerSpec::Smc { .. } => BuiltController::Static(SpecController::Smc(smc::build(spec)?)),
+        ControllerSpec::Ntsm { .. } => BuiltController::Static(SpecController::Ntsm(ntsm::build(spec)?)),
+        ControllerSpec::Ism { .. } => BuiltController::Stateful(SpecStatefulController::Ism(ism::build(spec)?)),
+        ControllerSpec::Sta { .. } => BuiltController::Stateful(SpecStatefulController::Sta(sta::build(spec)?)),
         ControllerSpec::Adaptive { .. } => return adaptive::build(spec),
-    };
-    Ok(BuiltController::Small(small))
+    })
 }
 
 /// The run-time dispatched controller of `spec` for a plant of `M` states
