@@ -9,7 +9,7 @@
 //!   Osorio's quadratic Lyapunov function.
 //!
 //! The claims and the checker are scenario-free (dobc-validation); this
-//! module only reads a [`ScenarioSpec`](crate::ScenarioSpec), builds its loop
+//! module only reads a [`ScenarioSpec`], builds its loop
 //! on [`Dual64`](dobc_validation::Dual64) and hands it over.
 
 mod adaptive;
