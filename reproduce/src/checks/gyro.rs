@@ -56,16 +56,20 @@ pub fn gyro_steady_u(spec: &ScenarioSpec) -> Result<[f64; 2], DesignError> {
 /// wanders by |e| ≤ φ/3 ([`WANDER_OF_LAYER`]) at the forcing's frequency
 /// ω, so x2 ≈ ωφ/3 and ẋ2 ≈ ω²φ/3; through u = (ẋ2 − f − Δf − d)/b that
 /// adds |∂f/∂x1|·φ/3 (∂f/∂x1 = −26.0 at x1 = 0.2: 0.434),
-/// |∂f/∂x2|·ωφ/3 (∂f/∂x2 = −c1 = −0.5: 0.017) and ω²φ/3 (0.067), all over
-/// b, and the observer's lag [`OBSERVER_LAG_U`] (0.1). Sum 0.617 for the
-/// paper's gyro (0.6 before the terms were computed: their rounding down
-/// made the band 0.017 too narrow).
+/// |∂Δf/∂x1|·φ/3 (Δf = β sin x1: β cos x1 = 0.980, 0.016),
+/// |∂d/∂x1|·φ/3 where sin ωt = ±1, at the band's ends (d = A sin ωt sin
+/// x1: A cos x1 = 34.79, 0.580), |∂f/∂x2|·ωφ/3 (∂f/∂x2 = −c1 = −0.5:
+/// 0.017) and ω²φ/3 (0.067), all over b, and the observer's lag
+/// [`OBSERVER_LAG_U`] (0.1). Sum 1.213 for the paper's gyro (0.617 before
+/// the terms of Δf and d, which the derivation had left out, were added).
 pub fn gyro_u_tolerance(spec: &ScenarioSpec) -> Result<f64, DesignError> {
     let x1 = constant_reference(spec)?[0];
     let [_, b, f_x1, f_x2] = steady_terms(spec, x1)?;
-    let (_, omega) = gyro_forcing(spec)?;
+    let (amplitude, omega) = gyro_forcing(spec)?;
+    let beta = gyro_beta(spec)?;
     let wander = WANDER_OF_LAYER * phi(spec)?;
-    Ok((f_x1.abs() * wander + f_x2.abs() * omega * wander + omega * omega * wander) / b.abs() + OBSERVER_LAG_U)
+    let of_x1 = f_x1.abs() + (beta * x1.cos()).abs() + (amplitude * x1.cos()).abs();
+    Ok((of_x1 * wander + f_x2.abs() * omega * wander + omega * omega * wander) / b.abs() + OBSERVER_LAG_U)
 }
 
 /// RMS d̃ / RMS d predicted for the gyro: the observer (λ = l·g2 = 10)

@@ -245,9 +245,10 @@ fn the_bounds_of_the_canonical_designs_are_their_derivations_numbers() {
     // u in 4.868 ∓ 7.053 (gyro_steady_u's derivation).
     let [lo, hi] = gyro::gyro_steady_u(&gyro).unwrap();
     assert!((lo + 2.185).abs() < 2e-3 && (hi - 11.921).abs() < 2e-3, "{lo} {hi}");
-    // 0.434 + 0.017 + 0.067 + 0.1 (gyro_u_tolerance's derivation).
+    // 0.434 + 0.016 + 0.580 + 0.017 + 0.067 + 0.1 (gyro_u_tolerance's
+    // derivation).
     let tol = gyro::gyro_u_tolerance(&gyro).unwrap();
-    assert!((tol - 0.617).abs() < 1e-3, "{tol}");
+    assert!((tol - 1.213).abs() < 1e-3, "{tol}");
     let r = gyro::gyro_d_tilde_ratio(&gyro).unwrap();
     assert!((r - 0.2001).abs() < 1e-3, "{r}");
     // λ = l·g2 = 10 for p = 10 x2, 1 for p = x2.
