@@ -420,7 +420,9 @@ where
     let mut y = y0;
     // The terms of t alone at the step's first stage: those of the step
     // before's last stage when the two times are the same number (always,
-    // when t_{n+1} − t_n is exact; see `Rk4::step_from_to`), else new.
+    // when t_{n+1} − t_n is exact; see `Rk4::step_from_to`), else new. (A
+    // dual number compares by its value: a time with derivative parts of
+    // its own, which no driver here makes, would keep t + h's.)
     let mut at_t = system.time_terms(time(0));
     for n in 0..n_steps {
         let t = time(n);
