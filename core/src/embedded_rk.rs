@@ -111,6 +111,23 @@ pub struct Tableau<const S: usize> {
     pub step: StepRule,
 }
 
+/// `system`'s rate at `(t, y)`, compiled out of line: one copy per system
+/// type, called by every stage of both tableaus, instead of the whole
+/// closed loop inlined into each of a trial's 6 (Dormand–Prince 5(4)) or
+/// 11 (DOP853) stages in every copy of [`EmbeddedStepper::advance`]. The
+/// `dobc` binary is 0.72 MB smaller for it (16 757 512 → 16 038 040 B,
+/// measured, docs/performance.md#binary-size). The call costs a few
+/// instructions against the hundreds of a closed loop's evaluation; the
+/// arithmetic, and so every result, is the same.
+#[inline(never)]
+fn rate_of<T: Scalar, Sys: System<T>>(
+    system: &Sys,
+    t: T,
+    y: &Sys::State,
+) -> Result<Rate<Sys::State, Sys::Output>, EvalError> {
+    system.rate(t, y)
+}
+
 /// One trial step: y⁺, the rate at y⁺ when the tableau has it (first same
 /// as last), and err.
 type Trial<S, O> = (S, Option<Rate<S, O>>, f64);
@@ -150,12 +167,12 @@ impl<const S: usize> Tableau<S> {
                 t + lit::<T>(self.c[i]) * h
             };
             if i + 1 == S && self.solution == Solution::LastStage {
-                let rate = system.rate(ti, &yi)?;
+                let rate = rate_of(system, ti, &yi)?;
                 k[i] = rate.derivative.clone();
                 last = Some(rate);
                 y_last = Some(yi);
             } else {
-                k[i] = system.rate(ti, &yi)?.derivative;
+                k[i] = rate_of(system, ti, &yi)?.derivative;
             }
         }
         // Σ bᵢkᵢ, for a solution or an error estimate that needs it.
@@ -258,7 +275,7 @@ impl<T: Scalar, Sys: System<T>, const S: usize> Stepper<T, Sys> for EmbeddedStep
             Some(rate) => rate,
             None => {
                 self.evaluations += 1;
-                system.rate(t, y)?
+                rate_of(system, t, y)?
             }
         };
         let c = self.control;
@@ -281,7 +298,7 @@ impl<T: Scalar, Sys: System<T>, const S: usize> Stepper<T, Sys> for EmbeddedStep
                     Some(rate) => rate,
                     None => {
                         self.evaluations += 1;
-                        system.rate(t_next, &y_next)?
+                        rate_of(system, t_next, &y_next)?
                     }
                 };
                 if !last {
