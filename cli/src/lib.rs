@@ -1,4 +1,5 @@
-//! `dobc`: reproduce Chen & Chen (2010), and run its scenarios or your own.
+//! The `dobc` command (its binary, src/main.rs, calls [`main`]): reproduce
+//! Chen & Chen (2010), and run its scenarios or your own.
 //!
 //! * `dobc reproduce [--out DIR]` runs every canonical scenario and writes
 //!   their records, the paper's Figures 1–14 (and more) as SVG and PNG, and
@@ -87,7 +88,13 @@ enum Command {
     Sweep(sweep::SweepArgs),
 }
 
-fn main() -> ExitCode {
+/// Runs the `dobc` command on the process's arguments: what the binary's
+/// `main` (src/main.rs) calls. The command lives in this library target so
+/// that cargo compiles it, with the verifiers' dual-number loops it
+/// instantiates, beside dobc-scenarios' code generation (a library waits
+/// only for its dependencies' metadata, a binary for their whole build);
+/// docs/performance.md#build-cost has the rebuild times.
+pub fn main() -> ExitCode {
     let command = Cli::command().after_long_help(format!("{AFTER_HELP}\n\n{}", exit::EXIT_CODES));
     let cli = match command.try_get_matches().and_then(|m| Cli::from_arg_matches(&m)) {
         Ok(cli) => cli,
