@@ -111,16 +111,34 @@ pub struct Tableau<const S: usize> {
     pub step: StepRule,
 }
 
-/// `system`'s rate at `(t, y)`, compiled out of line: one copy per system
-/// type, called by every stage of both tableaus, instead of the whole
-/// closed loop inlined into each of a trial's 6 (Dormand–Prince 5(4)) or
-/// 11 (DOP853) stages in every copy of [`EmbeddedStepper::advance`]. The
-/// `dobc` binary is 0.72 MB smaller for it (16 757 512 → 16 038 040 B,
-/// measured, docs/performance.md#binary-size). The call costs a few
-/// instructions against the hundreds of a closed loop's evaluation; the
-/// arithmetic, and so every result, is the same.
-#[inline(never)]
+/// `system`'s rate at `(t, y)` for a stage of [`Tableau::trial`] and for
+/// [`EmbeddedStepper::advance`]'s first and last evaluations. In `f64`
+/// (the runs) the closed loop stays inlined into every stage: called out
+/// of line, `dobc run pendulum-sat` with DOP853 or Dormand–Prince 5(4)
+/// executed 7–8 % more instructions (callgrind, whole process, measured).
+/// In any other scalar (dual numbers: the verifiers) it is
+/// called out of line ([`rate_out_of_line`]), one copy per system type
+/// instead of one inlined into each of a trial's 6 (Dormand–Prince 5(4))
+/// or 11 (DOP853) stages in every stepper copy: the `dobc` binary is
+/// smaller for it (docs/performance.md#binary-size, measured). The type
+/// test is on constants and folds away; the arithmetic, so every result,
+/// is the same either way.
+#[inline(always)]
 fn rate_of<T: Scalar, Sys: System<T>>(
+    system: &Sys,
+    t: T,
+    y: &Sys::State,
+) -> Result<Rate<Sys::State, Sys::Output>, EvalError> {
+    if core::any::TypeId::of::<T>() == core::any::TypeId::of::<f64>() {
+        system.rate(t, y)
+    } else {
+        rate_out_of_line(system, t, y)
+    }
+}
+
+/// `system`'s rate at `(t, y)`, never inlined (see [`rate_of`]).
+#[inline(never)]
+fn rate_out_of_line<T: Scalar, Sys: System<T>>(
     system: &Sys,
     t: T,
     y: &Sys::State,
