@@ -66,6 +66,7 @@ mod checker;
 mod claims;
 
 pub use checker::claim::{Bound, ClaimError, Jet, LyapunovFunction, PointSignals};
+pub use checker::out_of_line::OutOfLine;
 pub use checker::pointwise::{
     DEFAULT_RTOL, LoopPoint, PointError, PointReport, Violation, check_point, check_state, evaluate_with_rate,
     require_real, state_at,

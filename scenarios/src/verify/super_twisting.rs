@@ -15,8 +15,8 @@ use dobc_core::{
 use dobc_validation::strategies::{Region, interval, loop_points, to_vector, vector_from_slice};
 use dobc_validation::super_twisting::SuperTwistingClaim;
 use dobc_validation::{
-    DEFAULT_RTOL, Dual64, Failure, LoopPoint, LyapunovFunction, PointReport, TrajectoryReport, TrajectorySettings,
-    check_state, check_trajectory, deterministic_config, state_at,
+    DEFAULT_RTOL, Dual64, Failure, LoopPoint, LyapunovFunction, OutOfLine, PointReport, TrajectoryReport,
+    TrajectorySettings, check_state, check_trajectory, deterministic_config, state_at,
 };
 use proptest::strategy::Strategy;
 use proptest::test_runner::{TestCaseError, TestError, TestRunner};
@@ -259,7 +259,10 @@ impl<const A: usize> Visit<'_, A> {
         let rk4 = RunSettings::rk4(lit(t_end), lit(self.h))?;
         // A run that fails still has its states up to the failure; the
         // trajectory check below reports the failure itself.
-        let _ = simulate(&lp, y0.clone(), &rk4, &mut keep);
+        // Out of line: the rate is one call per stage, not the loop inlined
+        // into each of every integrator's stages (binary size; the same
+        // arithmetic).
+        let _ = simulate(&OutOfLine(&lp), y0.clone(), &rk4, &mut keep);
         let (mut rho_max, mut v_max) = (0.0_f64, 0.0_f64);
         for (t, s) in &states {
             let r = check_state(&lp, &probe, *t, s, DEFAULT_RTOL)?;

@@ -64,6 +64,7 @@
 //! that bites breaks V̇(t_k⁺) ≤ B_k).
 
 use crate::checker::claim::{Bound, LyapunovFunction};
+use crate::checker::out_of_line::OutOfLine;
 use crate::checker::pointwise::{PointError, PointReport, evaluate_with_rate, require_real};
 use crate::checker::trajectory::{Chattering, WorstMargin, rounding_scale};
 use dobc_core::nalgebra::SVector;
@@ -271,8 +272,9 @@ where
     };
     let here = at(t, s)?;
     let td = Dual64::from(t);
-    let (ahead, _) = Rk4.step(system, td, s, Dual64::from(delta))?;
-    let (behind, _) = Rk4.step(system, td, s, Dual64::from(-delta))?;
+    let stepped = OutOfLine(system);
+    let (ahead, _) = Rk4.step(&stepped, td, s, Dual64::from(delta))?;
+    let (behind, _) = Rk4.step(&stepped, td, s, Dual64::from(-delta))?;
     let v_ddot = (at(t + delta, &ahead)?.v_dot - at(t - delta, &behind)?.v_dot) / (2.0 * delta);
     Ok((here, v_ddot))
 }
@@ -445,7 +447,7 @@ where
         for j in 0..m {
             let s = td + sub * j as f64;
             let s_next = if j + 1 == m { Dual64::from(t_next) } else { s + sub };
-            match Rk4.step(&held, s, &x, s_next - s) {
+            match Rk4.step(&OutOfLine(&held), s, &x, s_next - s) {
                 Ok((next, ())) => x = next,
                 Err(e) => {
                     failed = Some(e);

@@ -30,6 +30,7 @@
 //! margin along the run.
 
 use crate::checker::claim::{Bound, LyapunovFunction};
+use crate::checker::out_of_line::OutOfLine;
 use crate::checker::pointwise::{PointError, PointReport, evaluate_with_rate, require_real};
 use crate::checker::tangent::Tangent;
 use dobc_core::nalgebra::SVector;
@@ -282,9 +283,10 @@ where
         let t = time(n);
         account(&mut report, &point);
         let td = Dual64::new(t, 0.0);
-        let step = Rk4.step_from(lp, td, &y, &rate.derivative, dh).and_then(|full| {
-            let h1 = Rk4.step_from(lp, td, &y, &rate.derivative, half)?;
-            let (h2, _) = Rk4.step(lp, td + half, &h1, half)?;
+        let stepped = OutOfLine(lp);
+        let step = Rk4.step_from(&stepped, td, &y, &rate.derivative, dh).and_then(|full| {
+            let h1 = Rk4.step_from(&stepped, td, &y, &rate.derivative, half)?;
+            let (h2, _) = Rk4.step(&stepped, td + half, &h1, half)?;
             Ok((full, h2))
         });
         let (full, halves) = match step {

@@ -2,6 +2,7 @@
 //! bound at every state, split at the boundary layer ([method §5](dobc_core::method#5-theorem-2-adaptive-controller-eqs-2229)).
 
 use crate::checker::claim::LyapunovFunction;
+use crate::checker::out_of_line::OutOfLine;
 use crate::checker::pointwise::{PointError, PointReport, evaluate_with_rate, require_real};
 use crate::claims::theorem2::claim::Theorem2;
 use dobc_core::nalgebra::SVector;
@@ -193,7 +194,7 @@ where
         if n == steps {
             break;
         }
-        match Rk4.step_from(lp, td, &y, &rate.derivative, Dual64::new(h, 0.0)) {
+        match Rk4.step_from(&OutOfLine(lp), td, &y, &rate.derivative, Dual64::new(h, 0.0)) {
             Ok(next) => y = next,
             Err(e) => {
                 m.ended_by = Some((t, e.into()));
