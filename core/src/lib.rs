@@ -108,7 +108,7 @@ pub use rk4::{Rk4, rk4_step_with};
 pub use sampled_system::{Held, Sample, SampleOf, SampledState, SampledSystem};
 pub use scalar::{Scalar, dot, finite_at_least, finite_positive, lit, to_f64, vec_to_f64};
 #[cfg(feature = "std")]
-pub use simulate::{Discard, Recorder, Watcher, simulate, simulate_with, watch};
+pub use simulate::{Discard, Recorder, Watcher, simulate, simulate_rk4, simulate_with, watch};
 pub use simulate::{Integrator, RunEnd, RunSettings};
 #[cfg(feature = "std")]
 pub use simulate_sampled::simulate_sampled;

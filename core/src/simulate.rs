@@ -319,6 +319,33 @@ where
     finish_run(system, driven, rows)
 }
 
+/// [`simulate`] with [`RunSettings::rk4`]`(t_end, h)`: fixed-step RK4 from
+/// 0 to `t_end`, every step recorded; the same rows, end and errors
+/// (`t_end`, `dt`). What it does not compile is the adaptive drivers,
+/// which [`simulate`] carries once per system type whatever the settings:
+/// a caller that only ever runs RK4 (a check on dual numbers, say) keeps
+/// its binary free of them.
+///
+/// Needs the `std` feature (the [`Recorder`] writes through `std::io`).
+#[cfg(feature = "std")]
+pub fn simulate_rk4<T, S, R>(
+    system: &S,
+    y0: S::State,
+    t_end: T,
+    h: T,
+    recorder: &mut R,
+) -> Result<RunEnd<T, S::State, S::Output>, SimError>
+where
+    T: Scalar,
+    S: System<T>,
+    R: Recorder<T, S::State, S::Output>,
+{
+    let settings = RunSettings::rk4(t_end, h)?;
+    let mut rows = Rows::new(recorder, settings.record_every);
+    let driven = run_rk4(system, y0, &settings, h, &mut rows)?;
+    finish_run(system, driven, rows)
+}
+
 /// Simulates `system` from `y0` as [`simulate`] does, advanced by the
 /// caller's `stepper` (a method of one's own, or an [`crate::EmbeddedStepper`]
 /// with a tableau of one's own) in place of the settings' integrator:

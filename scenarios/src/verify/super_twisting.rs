@@ -10,13 +10,13 @@ use dobc_controllers::{LinearSurface, SuperTwistingController, SuperTwistingGain
 use dobc_core::nalgebra::{SVector, Vector1};
 use dobc_core::{
     ClosedLoop, Controller, DisturbanceObserver, LoopOutput, LoopState, Plant, Reference, RunSettings, TruePlant,
-    VectorFields, lit, simulate,
+    VectorFields, lit, simulate_rk4,
 };
 use dobc_validation::strategies::{Region, interval, loop_points, to_vector, vector_from_slice};
 use dobc_validation::super_twisting::SuperTwistingClaim;
 use dobc_validation::{
-    DEFAULT_RTOL, Dual64, Failure, LoopPoint, LyapunovFunction, PointReport, TrajectoryReport, TrajectorySettings,
-    check_state, check_trajectory, deterministic_config, state_at,
+    DEFAULT_RTOL, Dual64, Failure, LoopPoint, LyapunovFunction, OutOfLine, PointReport, TrajectoryReport,
+    TrajectorySettings, check_state, check_trajectory, deterministic_config, state_at,
 };
 use proptest::strategy::Strategy;
 use proptest::test_runner::{TestCaseError, TestError, TestRunner};
@@ -256,10 +256,15 @@ impl<const A: usize> Visit<'_, A> {
                 states.push((t.re, s.clone()));
                 Ok(())
             };
-        let rk4 = RunSettings::rk4(lit(t_end), lit(self.h))?;
+        // The settings' errors first (t_end, dt), as a run's would be.
+        RunSettings::<Dual64>::rk4(lit(t_end), lit(self.h))?;
         // A run that fails still has its states up to the failure; the
         // trajectory check below reports the failure itself.
-        let _ = simulate(&lp, y0.clone(), &rk4, &mut keep);
+        // Out of line: the rate is one call per stage, not the loop inlined
+        // into each of every integrator's stages; and RK4 only, without the
+        // adaptive drivers `simulate` would compile for every loop type
+        // (binary size; the same arithmetic).
+        let _ = simulate_rk4(&OutOfLine(&lp), y0.clone(), lit(t_end), lit(self.h), &mut keep);
         let (mut rho_max, mut v_max) = (0.0_f64, 0.0_f64);
         for (t, s) in &states {
             let r = check_state(&lp, &probe, *t, s, DEFAULT_RTOL)?;
