@@ -147,8 +147,10 @@ impl<T: Scalar> ToScalar for SpecDisturbance<T> {
 
 impl<T: Scalar> SpecDisturbance<T> {
     /// The sum of the terms of t alone present (constants, ramps,
-    /// sinusoids, in `value`'s order), from −0: `value` itself when the
-    /// spec has no term of x.
+    /// sinusoids, in file order within a kind): the first part of `value`,
+    /// and all of it when the spec has no term of x. Summed from −0, the
+    /// exact identity of + (−0 + v is v for every v, +0 included, in each
+    /// part of a dual number too), with no `Option` around it.
     #[inline(always)]
     fn time_sum(&self, t: T) -> T {
         let mut sum = -T::zero();
@@ -188,22 +190,8 @@ impl<T: Scalar, const N: usize> Disturbance<T, N> for SpecDisturbance<T> {
 
     #[inline]
     fn value(&self, t: T, x: &SVector<T, N>) -> T {
-        // Summed from −0, the exact identity of + (−0 + v is v for every v,
-        // +0 included, in each part of a dual number too): the sum of the
-        // parts present, in the order above, with no `Option` around it.
-        let mut sum = -T::zero();
-        if let Some(c) = &self.constant {
-            sum += Disturbance::<T, N>::value(c, t, x);
-        }
-        if let Some(r) = &self.ramp {
-            sum += Disturbance::<T, N>::value(r, t, x);
-        }
-        if self.has_sinusoid {
-            sum += Disturbance::<T, N>::value(&self.first_sinusoid, t, x);
-        }
-        for s in &self.sinusoids {
-            sum += Disturbance::<T, N>::value(s, t, x);
-        }
+        // The terms of t alone, then those of x, in the order above.
+        let mut sum = self.time_sum(t);
         if let Some(s) = &self.state_product {
             sum += Disturbance::<T, N>::value(s, t, x);
         }
