@@ -115,15 +115,49 @@ pub struct Tableau<const S: usize> {
 /// as last), and err.
 type Trial<S, O> = (S, Option<Rate<S, O>>, f64);
 
+/// The most stages a [`Tableau`] of [`EmbeddedStepper`] may have (DOP853
+/// has 12). A tableau of more is refused when the stepper is compiled
+/// (`EmbeddedStepper::new`), not at run time.
+pub const MAX_STAGES: usize = 16;
+
 impl<const S: usize> Tableau<S> {
     /// Rate evaluations of one trial step (the stages after the first).
     pub const fn trial_evaluations(&self) -> usize {
         S - 1
     }
 
+    /// The tableau with its stage count as a length, not a type parameter.
+    fn stages(&self) -> Stages<'_> {
+        Stages {
+            c: &self.c,
+            a: &self.a,
+            solution: self.solution,
+            error: self.error,
+            step: self.step,
+        }
+    }
+}
+
+/// A [`Tableau`] of any stage count, as the stepper's core reads it: one
+/// compiled stepper per system serves every tableau (Dormand–Prince 5(4)
+/// and DOP853 alike), and its stage loop runs over a length, so that the
+/// compiler does not unroll the loop, with the whole system's rate inlined,
+/// once per stage (docs/performance.md#size-and-rebuild-what-was-tried-measured).
+#[derive(Debug, Clone, Copy)]
+struct Stages<'a> {
+    c: &'a [f64],
+    a: &'a [Weights],
+    solution: Solution,
+    error: ErrorEstimate,
+    step: StepRule,
+}
+
+impl Stages<'_> {
     /// One trial step of size `h` from `(t, y)` with first stage `k1`,
-    /// measured against `control`'s tolerances.
+    /// measured against `control`'s tolerances; `k` holds the stages
+    /// (k₀ … k_{s−1}, each written before it is read).
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // the step's inputs, and the stage storage
     fn trial<T: Scalar, Sys: System<T>>(
         &self,
         system: &Sys,
@@ -132,14 +166,13 @@ impl<const S: usize> Tableau<S> {
         k1: &Sys::State,
         h: T,
         control: &StepControl<T>,
+        k: &mut [Sys::State; MAX_STAGES],
     ) -> Result<Trial<Sys::State, Sys::Output>, EvalError> {
-        // The stages; every entry is written before it is read (stage i
-        // reads k₀ … k_{i−1} only), the initial copies only give the array
-        // its shape.
-        let mut k: [Sys::State; S] = core::array::from_fn(|_| k1.clone());
+        let stages = self.c.len();
+        k[0] = k1.clone();
         let mut last = None;
         let mut y_last = None;
-        for i in 1..S {
+        for i in 1..stages {
             let mut yi = y.clone();
             for &(j, a) in self.a[i] {
                 yi.add_scaled(lit::<T>(a) * h, &k[j]);
@@ -149,7 +182,7 @@ impl<const S: usize> Tableau<S> {
             } else {
                 t + lit::<T>(self.c[i]) * h
             };
-            if i + 1 == S && self.solution == Solution::LastStage {
+            if i + 1 == stages && self.solution == Solution::LastStage {
                 let rate = system.rate(ti, &yi)?;
                 k[i] = rate.derivative.clone();
                 last = Some(rate);
@@ -159,7 +192,7 @@ impl<const S: usize> Tableau<S> {
             }
         }
         // Σ bᵢkᵢ, for a solution or an error estimate that needs it.
-        let weighted = |b: Weights| {
+        let weighted = |b: Weights, k: &[Sys::State; MAX_STAGES]| {
             let mut sum = k1.zeroed();
             for &(j, w) in b {
                 sum.add_scaled(lit::<T>(w), &k[j]);
@@ -168,7 +201,7 @@ impl<const S: usize> Tableau<S> {
         };
         let (y_next, slope) = match (self.solution, y_last) {
             (Solution::Weights(b), _) => {
-                let slope = weighted(b);
+                let slope = weighted(b, k);
                 (offset(y, h, &slope), Some(slope))
             }
             (Solution::LastStage, Some(y_next)) => (y_next, None),
@@ -176,7 +209,7 @@ impl<const S: usize> Tableau<S> {
             // first: its solution is y itself.
             (Solution::LastStage, None) => (y.clone(), None),
         };
-        let embedded = |e: Weights| {
+        let embedded = |e: Weights, k: &[Sys::State; MAX_STAGES]| {
             let mut err = k1.zeroed();
             for &(j, w) in e {
                 err.add_scaled(lit::<T>(w) * h, &k[j]);
@@ -190,12 +223,12 @@ impl<const S: usize> Tableau<S> {
             ))
         };
         let err = match self.error {
-            ErrorEstimate::Embedded(e) => embedded(e),
+            ErrorEstimate::Embedded(e) => embedded(e, k),
             ErrorEstimate::Hairer53 { e5, e3 } => {
-                let r5 = embedded(e5);
+                let r5 = embedded(e5, k);
                 let mut e3_sum = match slope {
                     Some(s) => s,
-                    None => weighted(self.a[S - 1]),
+                    None => weighted(self.a[stages - 1], k),
                 };
                 for &(j, w) in e3 {
                     e3_sum.add_scaled(lit::<T>(w), &k[j]);
@@ -220,35 +253,67 @@ impl<const S: usize> Tableau<S> {
 /// `tableau`: the proposed next step size, the cached first stage and the
 /// evaluation count. Built by [`crate::DormandPrince45::stepper`],
 /// [`crate::Dop853::stepper`], or [`EmbeddedStepper::new`] for a tableau
-/// of one's own.
-#[derive(Debug, Clone)]
+/// of one's own (of at most [`MAX_STAGES`] stages).
+#[derive(Clone)]
 pub struct EmbeddedStepper<T: Scalar, Sys: System<T>, const S: usize> {
     tableau: &'static Tableau<S>,
-    control: StepControl<T>,
-    h: T,
-    first: Option<Rate<Sys::State, Sys::Output>>,
-    evaluations: usize,
-    after_rejection: bool,
+    core: StepperCore<T, Sys>,
 }
 
 impl<T: Scalar, Sys: System<T>, const S: usize> EmbeddedStepper<T, Sys, S> {
     /// A stepper for `tableau` with the tolerances and step bounds of
-    /// `control`, starting from its `h_initial`.
+    /// `control`, starting from its `h_initial`. A tableau of no stage or
+    /// of more than [`MAX_STAGES`] does not compile.
     pub fn new(tableau: &'static Tableau<S>, control: StepControl<T>) -> Self {
+        const { assert!(S >= 1 && S <= MAX_STAGES, "a tableau has 1 to MAX_STAGES (16) stages") };
         Self {
             tableau,
-            control,
-            h: control.h_initial(),
-            first: None,
-            evaluations: 0,
-            after_rejection: false,
+            core: StepperCore {
+                control,
+                h: control.h_initial(),
+                first: None,
+                stages: None,
+                evaluations: 0,
+                after_rejection: false,
+            },
         }
     }
 }
 
-impl<T: Scalar, Sys: System<T>, const S: usize> Stepper<T, Sys> for EmbeddedStepper<T, Sys, S> {
+/// The tableau's name, the proposed step size, the evaluations so far.
+impl<T: Scalar, Sys: System<T>, const S: usize> core::fmt::Debug for EmbeddedStepper<T, Sys, S> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("EmbeddedStepper")
+            .field("tableau", &self.tableau.name)
+            .field("h", &to_f64(self.core.h))
+            .field("evaluations", &self.core.evaluations)
+            .field("after_rejection", &self.core.after_rejection)
+            .finish_non_exhaustive()
+    }
+}
+
+/// What an [`EmbeddedStepper`] carries from step to step, whatever its
+/// tableau: it is compiled once per system and scalar type, not once per
+/// tableau.
+#[derive(Clone)]
+struct StepperCore<T: Scalar, Sys: System<T>> {
+    control: StepControl<T>,
+    h: T,
+    first: Option<Rate<Sys::State, Sys::Output>>,
+    /// The stages kᵢ of a trial step, allocated on the stepper's first step
+    /// (a copy of the state each; every trial writes the ones it reads).
+    stages: Option<[Sys::State; MAX_STAGES]>,
+    evaluations: usize,
+    after_rejection: bool,
+}
+
+impl<T: Scalar, Sys: System<T>> StepperCore<T, Sys> {
+    /// One accepted step of `tab` from `(t, y)`, not past `t_max`. Not
+    /// inlined: the stepper of every tableau calls this one copy.
+    #[inline(never)]
     fn advance(
         &mut self,
+        tab: &Stages<'_>,
         system: &Sys,
         t: T,
         y: &Sys::State,
@@ -258,11 +323,13 @@ impl<T: Scalar, Sys: System<T>, const S: usize> Stepper<T, Sys> for EmbeddedStep
             Some(rate) => rate,
             None => {
                 self.evaluations += 1;
-                system.rate(t, y)?
+                rate_out_of_line(system, t, y)?
             }
         };
         let c = self.control;
-        let tab = self.tableau;
+        let k = self
+            .stages
+            .get_or_insert_with(|| core::array::from_fn(|_| first.derivative.clone()));
         loop {
             let remaining = t_max - t;
             let mut h = self.h.min(c.h_max());
@@ -270,8 +337,8 @@ impl<T: Scalar, Sys: System<T>, const S: usize> Stepper<T, Sys> for EmbeddedStep
             if last {
                 h = remaining;
             }
-            self.evaluations += tab.trial_evaluations();
-            let (y_next, rate_at_end, err) = tab.trial(system, t, y, &first.derivative, h, &c)?;
+            self.evaluations += tab.c.len() - 1;
+            let (y_next, rate_at_end, err) = tab.trial(system, t, y, &first.derivative, h, &c, k)?;
             if !err.is_finite() {
                 return Err(SimError::NonFiniteState { t: to_f64(t + h) });
             }
@@ -281,7 +348,7 @@ impl<T: Scalar, Sys: System<T>, const S: usize> Stepper<T, Sys> for EmbeddedStep
                     Some(rate) => rate,
                     None => {
                         self.evaluations += 1;
-                        system.rate(t_next, &y_next)?
+                        rate_out_of_line(system, t_next, &y_next)?
                     }
                 };
                 if !last {
@@ -311,8 +378,33 @@ impl<T: Scalar, Sys: System<T>, const S: usize> Stepper<T, Sys> for EmbeddedStep
             }
         }
     }
+}
+
+/// The rate outside the stage loop (a run's first, and DOP853's at each
+/// accepted y⁺), called rather than inlined: the stage loop keeps the one
+/// inlined copy of the system's rate, and the stepper is that much smaller
+/// to compile (one call per step at most, against 11 inlined stages).
+#[inline(never)]
+fn rate_out_of_line<T: Scalar, Sys: System<T>>(
+    system: &Sys,
+    t: T,
+    y: &Sys::State,
+) -> Result<Rate<Sys::State, Sys::Output>, EvalError> {
+    system.rate(t, y)
+}
+
+impl<T: Scalar, Sys: System<T>, const S: usize> Stepper<T, Sys> for EmbeddedStepper<T, Sys, S> {
+    fn advance(
+        &mut self,
+        system: &Sys,
+        t: T,
+        y: &Sys::State,
+        t_max: T,
+    ) -> Result<AcceptedStep<T, Sys::State, Sys::Output>, SimError> {
+        self.core.advance(&self.tableau.stages(), system, t, y, t_max)
+    }
 
     fn evaluations(&self) -> usize {
-        self.evaluations
+        self.core.evaluations
     }
 }

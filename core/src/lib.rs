@@ -95,7 +95,7 @@ pub use digital_loop::{DigitalLoop, DigitalOutput, DigitalState};
 pub use digital_signals::DigitalSignals;
 pub use dop853::{DOP853, Dop853, Dop853Stepper};
 pub use dormand_prince::{DORMAND_PRINCE_45, DormandPrince45, DormandPrinceStepper};
-pub use embedded_rk::{EmbeddedStepper, ErrorEstimate, Solution, StepRule, Tableau, Weights};
+pub use embedded_rk::{EmbeddedStepper, ErrorEstimate, MAX_STAGES, Solution, StepRule, Tableau, Weights};
 pub use error::{EvalError, ParameterError, SimError, require_finite, require_non_negative, require_positive};
 pub use hurwitz::{HurwitzError, routh_hurwitz};
 pub use kernel::{LoopOutput, Stage, StageOf, StagePoint, StageTime, TermsOf, evaluate_stage};
