@@ -74,6 +74,10 @@ pub(crate) trait PaperVisitor<T: Scalar> {
     /// What the visit returns.
     type Output;
 
+    /// The controllers the loop is built for: [`EveryController`], or
+    /// fewer, so that the visit is not compiled for loops it refuses.
+    type Controllers: ControllerSet;
+
     /// Receives the closed loop, its initial state and the run settings.
     fn visit_paper<P, O, C, R>(
         self,
@@ -90,6 +94,7 @@ pub(crate) trait PaperVisitor<T: Scalar> {
 
 impl<T: Scalar, V: LoopVisitor<T>> PaperVisitor<T> for V {
     type Output = V::Output;
+    type Controllers = EveryController;
 
     fn visit_paper<P, O, C, R>(
         self,
@@ -263,7 +268,7 @@ fn settings<T: Scalar>(spec: &ScenarioSpec) -> Result<RunSettings<T>, ScenarioEr
 }
 
 /// The pieces carried down from the checks to the loop of `NS` states.
-struct Parts<'a, T: Scalar, V, const NS: usize> {
+pub(crate) struct Parts<'a, T: Scalar, V, const NS: usize> {
     spec: &'a ScenarioSpec,
     x0: SVector<T, NS>,
     settings: RunSettings<T>,
@@ -348,25 +353,9 @@ impl<T: Scalar, V: PaperVisitor<T>> Parts<'_, T, V, N> {
         match observer {
             SpecObserver::Ndo(ndo) => {
                 check_observer_gain(ndo.gain(), &self.x0, truth.nominal())?;
-                Ok(self.with_controller(truth, ndo, controller, reference))
+                V::Controllers::with_controller(self, truth, ndo, controller, reference)
             }
-            other => Ok(self.with_controller(truth, other, controller, reference)),
-        }
-    }
-
-    /// One closed loop per controller enum (see spec_controller.rs).
-    fn with_controller<O: DisturbanceObserver<T, N>>(
-        self,
-        truth: SpecTruth<T>,
-        observer: O,
-        controller: BuiltController<T>,
-        reference: SpecReference<T>,
-    ) -> V::Output {
-        match controller {
-            BuiltController::Static(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
-            BuiltController::Stateful(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
-            BuiltController::Adaptive10(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
-            BuiltController::Adaptive25(c) => self.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
+            other => V::Controllers::with_controller(self, truth, other, controller, reference),
         }
     }
 
@@ -377,6 +366,64 @@ impl<T: Scalar, V: PaperVisitor<T>> Parts<'_, T, V, N> {
     {
         let initial = lp.initial_state(self.x0, lit(self.spec.d_hat0));
         self.visitor.visit_paper(lp, initial, self.settings)
+    }
+}
+
+/// The controller enums a [`PaperVisitor`]'s loops are built with (see
+/// spec_controller.rs): one closed loop per enum in the set, and a
+/// controller outside it is an error naming `controller.kind`.
+pub(crate) trait ControllerSet {
+    /// Builds the loop of `controller` and hands it to the visitor.
+    fn with_controller<T: Scalar, V: PaperVisitor<T>, O: DisturbanceObserver<T, N>>(
+        parts: Parts<'_, T, V, N>,
+        truth: SpecTruth<T>,
+        observer: O,
+        controller: BuiltController<T>,
+        reference: SpecReference<T>,
+    ) -> Result<V::Output, ScenarioError>;
+}
+
+/// Every controller enum: what a [`LoopVisitor`] is built for.
+pub(crate) struct EveryController;
+
+impl ControllerSet for EveryController {
+    fn with_controller<T: Scalar, V: PaperVisitor<T>, O: DisturbanceObserver<T, N>>(
+        parts: Parts<'_, T, V, N>,
+        truth: SpecTruth<T>,
+        observer: O,
+        controller: BuiltController<T>,
+        reference: SpecReference<T>,
+    ) -> Result<V::Output, ScenarioError> {
+        Ok(match controller {
+            BuiltController::Static(c) => parts.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
+            BuiltController::Stateful(c) => parts.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
+            BuiltController::Adaptive10(c) => parts.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
+            BuiltController::Adaptive25(c) => parts.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
+        })
+    }
+}
+
+/// Eq. (25)'s controllers only (the Theorem 2 check): the loops of the
+/// other controllers are not compiled for the visit.
+#[cfg_attr(not(feature = "verify"), allow(dead_code))]
+pub(crate) struct AdaptiveController;
+
+impl ControllerSet for AdaptiveController {
+    fn with_controller<T: Scalar, V: PaperVisitor<T>, O: DisturbanceObserver<T, N>>(
+        parts: Parts<'_, T, V, N>,
+        truth: SpecTruth<T>,
+        observer: O,
+        controller: BuiltController<T>,
+        reference: SpecReference<T>,
+    ) -> Result<V::Output, ScenarioError> {
+        match controller {
+            BuiltController::Adaptive10(c) => Ok(parts.finish_paper(ClosedLoop::new(truth, observer, c, reference))),
+            BuiltController::Adaptive25(c) => Ok(parts.finish_paper(ClosedLoop::new(truth, observer, c, reference))),
+            BuiltController::Static(_) | BuiltController::Stateful(_) => Err(ScenarioError::invalid(
+                "controller.kind",
+                "the check is for eq. (25)'s controller: use \"adaptive\"",
+            )),
+        }
     }
 }
 

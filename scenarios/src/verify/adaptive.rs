@@ -15,7 +15,7 @@
 //!    observer coupling |d̃| |l(Δf + g1Δu)| (see [`dobc_validation::theorem2`]).
 
 use super::theorem1::{VerifyError, VerifyOptions};
-use crate::run::{PaperVisitor, with_paper_loop};
+use crate::run::{AdaptiveController, PaperVisitor, with_paper_loop};
 use crate::{
     BasisKind, ControllerSpec, DisturbanceTerm, InputUncertaintySpec, IntegratorSpec, MatrixSpec, N, NodesSpec,
     ScenarioSpec, SpecModelError, SwitchingSpec,
@@ -333,6 +333,7 @@ fn visit_states<L, OS, CS>(
 
 impl PaperVisitor<Dual64> for Visit {
     type Output = Result<AdaptiveVerifyReport, VerifyError>;
+    type Controllers = AdaptiveController;
 
     fn visit_paper<P, O, C, R>(
         self,

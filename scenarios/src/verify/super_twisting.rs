@@ -217,35 +217,45 @@ impl<const A: usize> LoopVisitor<Dual64> for Visit<'_, A> {
         R: Reference<Dual64, NS>,
     {
         let name = self.name;
-        super::as_asked::<NS, A, _, _>(name, self.verify(closed_loop, initial, settings)?)
+        super::as_asked::<NS, A, _, _>(
+            name,
+            self.verify(
+                closed_loop.plant,
+                closed_loop.observer,
+                closed_loop.reference,
+                initial.x,
+                settings,
+            )?,
+        )
     }
 }
 
 impl<const A: usize> Visit<'_, A> {
-    fn verify<const NS: usize, P, O, C, R>(
+    /// The check on the loop's plant, observer and reference with the
+    /// controller whose claim it checks (the loop's own is put aside in
+    /// `visit`): compiled once per plant, observer and reference, not once
+    /// per controller enum as well, and called, not inlined into each.
+    #[inline(never)]
+    fn verify<const NS: usize, P, O, R>(
         self,
-        closed_loop: ClosedLoop<NS, P, O, C, R>,
-        initial: LoopState<Dual64, NS, O::State, C::State>,
+        plant: P,
+        observer: O,
+        reference: R,
+        x0: SVector<Dual64, NS>,
         settings: RunSettings<Dual64>,
     ) -> Result<SuperTwistingVerifyReport<NS>, VerifyError>
     where
         P: TruePlant<Dual64, NS>,
         O: DisturbanceObserver<Dual64, NS>,
-        C: Controller<Dual64, NS>,
         R: Reference<Dual64, NS>,
     {
         let c = vector_from_slice::<NS>("controller.c", self.c)?;
         let surface = LinearSurface::new(to_vector::<Dual64, NS>(&c))?;
         let gains = SuperTwistingGains::new(lit(self.k1), lit(self.k2))?.with_min_gain(lit(self.min_gain))?;
-        let lp = ClosedLoop::new(
-            closed_loop.plant,
-            closed_loop.observer,
-            SuperTwistingController::new(surface, gains),
-            closed_loop.reference,
-        );
-        let y0 = lp.initial_state(initial.x, lit(self.d_hat0));
+        let lp = ClosedLoop::new(plant, observer, SuperTwistingController::new(surface, gains), reference);
+        let y0 = lp.initial_state(x0, lit(self.d_hat0));
         // g = cᵀg2, constant for the built-in plants (g2 = e_n).
-        let g = lp.plant.nominal().terms(&initial.x).dot_g2(&to_vector(&c)).re;
+        let g = lp.plant.nominal().terms(&x0).dot_g2(&to_vector(&c)).re;
         let t_end = settings.t_end.re;
 
         // Pass 1: the perturbation ϱ = d/dt(g d̃) and the range of v along the run.

@@ -6,6 +6,7 @@ use crate::{
     ScenarioSpec, with_closed_loop,
 };
 use dobc_controllers::{LinearSurface, ReachingLaw, SmcController, SmcGains};
+use dobc_core::nalgebra::SVector;
 use dobc_core::{
     ClosedLoop, Controller, DigitalLoop, DisturbanceObserver, LoopState, ParameterError, Reference, RunSettings,
     ToScalar, TruePlant, lit,
@@ -172,21 +173,36 @@ impl<const NS: usize> LoopVisitor<Dual64> for Visit<'_, NS> {
         R: Reference<Dual64, M>,
     {
         let name = self.name;
-        super::as_asked::<M, NS, _, _>(name, self.verify(closed_loop, initial, settings)?)
+        super::as_asked::<M, NS, _, _>(
+            name,
+            self.verify(
+                closed_loop.plant,
+                closed_loop.observer,
+                closed_loop.reference,
+                initial.x,
+                settings,
+            )?,
+        )
     }
 }
 
 impl<const NS: usize> Visit<'_, NS> {
-    fn verify<const M: usize, P, O, C, R>(
+    /// The check on the loop's plant, observer and reference with the
+    /// controller whose claim it checks (the loop's own is put aside in
+    /// `visit`): compiled once per plant, observer and reference, not once
+    /// per controller enum as well, and called, not inlined into each.
+    #[inline(never)]
+    fn verify<const M: usize, P, O, R>(
         self,
-        closed_loop: ClosedLoop<M, P, O, C, R>,
-        initial: LoopState<Dual64, M, O::State, C::State>,
+        plant: P,
+        observer: O,
+        reference: R,
+        x0: SVector<Dual64, M>,
         settings: RunSettings<Dual64>,
     ) -> Result<VerifyReport<M>, VerifyError>
     where
         P: TruePlant<Dual64, M>,
         O: DisturbanceObserver<Dual64, M>,
-        C: Controller<Dual64, M>,
         R: Reference<Dual64, M>,
     {
         let inside = self.eta > 0.0 && self.kappa >= 0.25;
@@ -201,12 +217,7 @@ impl<const NS: usize> Visit<'_, NS> {
             self.switching.to_scalar::<Dual64>()?,
             gains,
         );
-        let lp = ClosedLoop::new(
-            closed_loop.plant,
-            closed_loop.observer,
-            controller,
-            closed_loop.reference,
-        );
+        let lp = ClosedLoop::new(plant, observer, controller, reference);
         let claim = Theorem1::new(self.eta, self.switching, self.class)?;
         let t_end = settings.t_end.re;
         // The digital loop owns the parts (without sampling it is not run).
@@ -221,13 +232,13 @@ impl<const NS: usize> Visit<'_, NS> {
         let (cases, seed) = (self.options.cases, self.options.seed);
         let (trajectory, region, search) = match self.sampling {
             None => {
-                let y0 = lp.initial_state(initial.x, lit(self.d_hat0));
+                let y0 = lp.initial_state(x0, lit(self.d_hat0));
                 let settings = LoopVerifySettings::rk4(t_end, self.h)?.with_search(cases, seed)?;
                 let r = verify_dual_loop(lp, &claim, y0, &settings)?;
                 (RunCheck::Continuous(r.trajectory), r.region, r.search)
             }
             Some(parts) => {
-                let y0 = digital.initial_state(initial.x, lit(self.d_hat0));
+                let y0 = digital.initial_state(x0, lit(self.d_hat0));
                 let settings = SampledTrajectorySettings::new(t_end, parts.period.re, self.h)?;
                 let r = check_sampled_trajectory(&digital, &claim, y0, &settings)?;
                 let (x_min, x_max, max_abs_d_tilde) = (r.x_min, r.x_max, r.max_abs_d_tilde);
