@@ -80,6 +80,38 @@ pub enum EvalError {
         /// The value of λ(x).
         lambda: f64,
     },
+    /// The input gain matrix C G1(x) of a multi-input surface is (nearly)
+    /// singular: its smallest singular value fell below the controller's
+    /// threshold, and the multi-input controller would solve with a
+    /// singular matrix (method §4.1). The matrix analogue of
+    /// [`EvalError::LostControlAuthority`].
+    #[error(
+        "singular input gain at t = {t}: the smallest singular value of C G1(x) is {smallest_singular_value:e} < {threshold:e} at x = {x:?}"
+    )]
+    SingularInputGain {
+        /// Time of the evaluation (an integrator stage time).
+        t: f64,
+        /// State at which it happened.
+        x: Vec<f64>,
+        /// The smallest singular value of C G1(x).
+        smallest_singular_value: f64,
+        /// The controller's threshold.
+        threshold: f64,
+    },
+    /// The symmetric part of a vector observer's error-dynamics matrix
+    /// L(x) G2(x) is not positive definite (method §4.1): the matrix
+    /// analogue of [`EvalError::ObserverGainNotPositive`].
+    #[error(
+        "observer gain L(x) G2(x) is not positive definite at t = {t}, x = {x:?}: the smallest eigenvalue of its symmetric part is {smallest_eigenvalue:e}"
+    )]
+    ObserverGainNotPositiveDefinite {
+        /// Time of the evaluation.
+        t: f64,
+        /// State at which it happened.
+        x: Vec<f64>,
+        /// The smallest eigenvalue of ½(L G2 + (L G2)ᵀ).
+        smallest_eigenvalue: f64,
+    },
     /// A model term (f, g1, g2, Δf, d, …) is not finite at this state.
     #[error("model term `{what}` is not finite at t = {t}, x = {x:?}")]
     NonFiniteModel {
@@ -168,6 +200,28 @@ impl EvalError {
         observer_gain_not_positive(t, *x, lambda)
     }
 
+    /// [`EvalError::SingularInputGain`] at `(t, x)` (kept off the hot path).
+    #[inline(always)]
+    pub fn singular_input_gain<T: crate::Scalar, const N: usize>(
+        t: T,
+        x: &nalgebra::SVector<T, N>,
+        smallest_singular_value: T,
+        threshold: T,
+    ) -> Self {
+        singular_input_gain(t, *x, smallest_singular_value, threshold)
+    }
+
+    /// [`EvalError::ObserverGainNotPositiveDefinite`] at `(t, x)` (kept off
+    /// the hot path).
+    #[inline(always)]
+    pub fn observer_gain_not_positive_definite<T: crate::Scalar, const N: usize>(
+        t: T,
+        x: &nalgebra::SVector<T, N>,
+        smallest_eigenvalue: T,
+    ) -> Self {
+        observer_gain_not_positive_definite(t, *x, smallest_eigenvalue)
+    }
+
     /// [`EvalError::Component`]: `component` failed with `message` at
     /// `(t, x)` (kept off the hot path).
     ///
@@ -228,6 +282,36 @@ fn observer_gain_not_positive<T: crate::Scalar, const N: usize>(
         t: crate::to_f64(t),
         x: crate::vec_to_f64(&x),
         lambda: crate::to_f64(lambda),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn singular_input_gain<T: crate::Scalar, const N: usize>(
+    t: T,
+    x: nalgebra::SVector<T, N>,
+    smallest_singular_value: T,
+    threshold: T,
+) -> EvalError {
+    EvalError::SingularInputGain {
+        t: crate::to_f64(t),
+        x: crate::vec_to_f64(&x),
+        smallest_singular_value: crate::to_f64(smallest_singular_value),
+        threshold: crate::to_f64(threshold),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn observer_gain_not_positive_definite<T: crate::Scalar, const N: usize>(
+    t: T,
+    x: nalgebra::SVector<T, N>,
+    smallest_eigenvalue: T,
+) -> EvalError {
+    EvalError::ObserverGainNotPositiveDefinite {
+        t: crate::to_f64(t),
+        x: crate::vec_to_f64(&x),
+        smallest_eigenvalue: crate::to_f64(smallest_eigenvalue),
     }
 }
 

@@ -68,6 +68,7 @@ mod error;
 mod hurwitz;
 mod kernel;
 mod measurement;
+pub mod multi_input;
 mod noise;
 mod observer;
 mod plant;
@@ -100,6 +101,12 @@ pub use error::{EvalError, ParameterError, SimError, require_finite, require_non
 pub use hurwitz::{HurwitzError, routh_hurwitz};
 pub use kernel::{LoopOutput, Stage, StageOf, StagePoint, StageTime, TermsOf, evaluate_stage};
 pub use measurement::Measurement;
+pub use multi_input::{
+    MultiInputAction, MultiInputController, MultiInputControllerInput, MultiInputDisturbance, MultiInputEstimate,
+    MultiInputExogenous, MultiInputLoop, MultiInputObserver, MultiInputOutput, MultiInputPlant, MultiInputStage,
+    MultiInputStagePoint, MultiInputStageTime, MultiInputTerms, MultiInputTruePlant, MultiInputTrueRate,
+    MultiInputTruth, MultiInputUncertainty, SingleInput, evaluate_multi_input_stage,
+};
 pub use noise::GaussianNoise;
 pub use observer::{DisturbanceObserver, Estimate};
 pub use plant::{AffineTerms, CompanionTerms, Plant, VectorFields};

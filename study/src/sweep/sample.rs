@@ -52,6 +52,8 @@ impl SampleOutcome {
 
 /// The class of a run's error, as written in `sweep.csv`'s `error_class`:
 /// `lost-control-authority`, `observer-gain-not-positive`,
+/// `singular-input-gain`, `observer-gain-not-positive-definite` (the
+/// multi-input loop's, method §4.1),
 /// `non-finite-model`, `component`, `non-finite-state`,
 /// `step-size-too-small`, `parameter`, `step-limit` (the sample's share of
 /// `--max-steps`), `record`.
@@ -59,6 +61,8 @@ pub fn error_class(e: &SimError) -> &'static str {
     match e {
         SimError::Eval(EvalError::LostControlAuthority { .. }) => "lost-control-authority",
         SimError::Eval(EvalError::ObserverGainNotPositive { .. }) => "observer-gain-not-positive",
+        SimError::Eval(EvalError::SingularInputGain { .. }) => "singular-input-gain",
+        SimError::Eval(EvalError::ObserverGainNotPositiveDefinite { .. }) => "observer-gain-not-positive-definite",
         SimError::Eval(EvalError::NonFiniteModel { .. }) => "non-finite-model",
         SimError::Eval(EvalError::Component { .. }) => "component",
         SimError::NonFiniteState { .. } => "non-finite-state",
