@@ -46,6 +46,7 @@ mod none;
 pub mod pole_placement;
 mod super_twisting;
 mod ude;
+mod vector_ndo;
 
 pub use eso::ExtendedStateObserver;
 pub use exosystem::Exosystem;
@@ -55,3 +56,4 @@ pub use ndo::Ndo;
 pub use none::NoObserver;
 pub use super_twisting::SuperTwistingObserver;
 pub use ude::UncertaintyDisturbanceEstimator;
+pub use vector_ndo::VectorNdo;

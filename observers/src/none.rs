@@ -1,7 +1,10 @@
 //! "No observer": d̂ ≡ 0.
 
 use dobc_core::nalgebra::SVector;
-use dobc_core::{DisturbanceObserver, Estimate, EvalError, Scalar, VectorFields};
+use dobc_core::{
+    DisturbanceObserver, Estimate, EvalError, MultiInputEstimate, MultiInputObserver, MultiInputTerms, Scalar,
+    VectorFields,
+};
 
 /// No disturbance observer: the controller gets no estimate, so eq. (14)
 /// runs with d̂ ≡ 0 and without its κ term (the "without observer" curve of
@@ -42,5 +45,36 @@ impl dobc_core::ToScalar for NoObserver {
     type With<U: Scalar> = NoObserver;
     fn to_scalar<U: Scalar>(&self) -> Result<NoObserver, dobc_core::ParameterError> {
         Ok(NoObserver)
+    }
+}
+
+/// No observer for a multi-input loop (method §4.1): no estimate, so the
+/// multi-input SMC runs with d̂ ≡ 0 and without its κ term.
+impl<T: Scalar, const N: usize, const M: usize, const P: usize> MultiInputObserver<T, N, M, P> for NoObserver {
+    type State = ();
+
+    fn initial_state(&self, _x0: &SVector<T, N>, _d_hat0: &SVector<T, P>) {}
+
+    #[inline]
+    fn estimate(
+        &self,
+        _t: T,
+        _x: &SVector<T, N>,
+        _terms: &MultiInputTerms<T, N, M, P>,
+        _state: &(),
+    ) -> Result<Option<MultiInputEstimate<T, P>>, EvalError> {
+        Ok(None)
+    }
+
+    #[inline]
+    fn derivative(
+        &self,
+        _t: T,
+        _x: &SVector<T, N>,
+        _terms: &MultiInputTerms<T, N, M, P>,
+        _state: &(),
+        _u: &SVector<T, M>,
+    ) -> Result<(), EvalError> {
+        Ok(())
     }
 }
