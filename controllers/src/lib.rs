@@ -32,6 +32,8 @@ mod bound_estimator;
 mod gains;
 mod integral_surface;
 mod linear_surface;
+mod multi_input_gains;
+mod multi_input_smc;
 mod reaching;
 mod regressor;
 mod smc;
@@ -47,6 +49,8 @@ pub use bound_estimator::{BoundEstimator, BoundTerm, InputBoundEstimator, NoBoun
 pub use gains::SmcGains;
 pub use integral_surface::IntegralSurface;
 pub use linear_surface::LinearSurface;
+pub use multi_input_gains::MultiInputSmcGains;
+pub use multi_input_smc::MultiInputSmc;
 pub use reaching::{Exponential, PowerRate, ReachingLaw, Saturation, Sign, Tanh};
 pub use regressor::{FnRegressor, Regressor, SquaredStates};
 pub use smc::{SmcController, SmcTerms};

@@ -1,6 +1,8 @@
 //! The vector NDO (method §4.1): exponential decay of d̃ for a constant d,
 //! the design check, and the run-time check of L G2.
 
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
+
 use dobc_core::nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 use dobc_core::{EvalError, MultiInputObserver, MultiInputPlant, MultiInputTerms, Rate, Rk4, System, cast_matrix};
 use dobc_observers::VectorNdo;

@@ -12,16 +12,17 @@ use crate::{Scalar, lit};
 use nalgebra::{SMatrix, SVector};
 
 /// The solution y of A y = b by Gaussian elimination with partial
-/// pivoting, or `None` when a pivot is zero or not finite.
+/// pivoting, or `None` when a pivot is zero or not finite (a non-finite b
+/// gives a non-finite y, for the caller's finiteness check).
 ///
 /// For M = 1 this is exactly b / a (one division), the single-input
 /// eq. (14)'s division by cᵀg1.
 #[inline]
 pub fn solve<T: Scalar, const M: usize>(a: &SMatrix<T, M, M>, b: &SVector<T, M>) -> Option<SVector<T, M>> {
     if M == 1 {
-        let y = b[0] / a[(0, 0)];
-        return if y.is_finite() {
-            Some(SVector::from_element(y))
+        let a = a[(0, 0)];
+        return if a.is_finite() && a != T::zero() {
+            Some(SVector::from_element(b[0] / a))
         } else {
             None
         };
@@ -60,7 +61,7 @@ pub fn solve<T: Scalar, const M: usize>(a: &SMatrix<T, M, M>, b: &SVector<T, M>)
         }
         y[k] = acc / a[(k, k)];
     }
-    if y.iter().all(|v| v.is_finite()) { Some(y) } else { None }
+    Some(y)
 }
 
 /// The eigenvalues of the symmetric matrix `s` (only its upper triangle
