@@ -13,6 +13,8 @@
 
 #![cfg_attr(not(feature = "std"), no_std)]
 
+extern crate alloc;
+
 mod arm;
 mod component;
 mod disturbance;
@@ -20,6 +22,9 @@ mod gyro;
 mod input_uncertainty;
 mod model_error;
 mod pendulum;
+mod quadrotor;
+mod two_link_arm;
+mod vector_disturbance;
 
 pub use arm::{ArmLumped, ArmParameters, SingleLinkArm};
 pub use disturbance::{
@@ -29,3 +34,6 @@ pub use gyro::{Gyro, GyroParameters};
 pub use input_uncertainty::{FnInputUncertainty, QuadraticInputUncertainty};
 pub use model_error::{FnModelError, GyroModelError, PendulumModelError};
 pub use pendulum::{InvertedPendulum, PendulumParameters};
+pub use quadrotor::{QuadrotorAttitude, QuadrotorParameters};
+pub use two_link_arm::{TwoLinkArm, TwoLinkParameters};
+pub use vector_disturbance::{ConstantVectorDisturbance, FnVectorDisturbance};
