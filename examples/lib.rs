@@ -16,3 +16,9 @@
 //!   `dobc::study`, against linear theory, and a sweep of x(0).
 //! * `swap_observer` — the same loop with the NDO and without it: the
 //!   observer is swapped in one line.
+//! * `two_carts` — a user's multi-input plant (two carts joined by a
+//!   spring, N = 4, M = P = 2) written by implementing
+//!   [`dobc::core::MultiInputPlant`], under the vector NDO
+//!   ([`dobc::observers::VectorNdo`]) and the multi-input SMC
+//!   ([`dobc::controllers::MultiInputSmc`], method §4.1), with and
+//!   without the observer.

@@ -87,25 +87,28 @@ pub use dobc_validation as validation;
 /// prelude's [`RunEnd`](dobc_core::RunEnd) is `simulate`'s).
 pub mod prelude {
     pub use dobc_controllers::{
-        AdaptiveSmcController, IntegralSurface, LinearSurface, NonsingularTerminalSurface, ReachingLaw, Saturation,
-        Sign, SmcController, SmcGains, SuperTwistingController, SuperTwistingGains, Tanh,
+        AdaptiveSmcController, IntegralSurface, LinearSurface, MultiInputSmc, MultiInputSmcGains,
+        NonsingularTerminalSurface, ReachingLaw, Saturation, Sign, SmcController, SmcGains, SuperTwistingController,
+        SuperTwistingGains, Tanh,
     };
     pub use dobc_core::nalgebra::{self, SMatrix, SVector, Vector1, Vector2, Vector3};
     pub use dobc_core::{
         AffineTerms, ClosedLoop, CompanionTerms, ConstantReference, Controller, DigitalLoop, DigitalOutput,
         DigitalSignals, Discard, Disturbance, DisturbanceObserver, EvalError, FnReference, Integrator, LoopOutput,
-        LoopState, Measurement, OdeState, ParameterError, Plant, Recorder, Reference, RunEnd, RunSettings,
-        SampledSettings, Scalar, SimError, SinusoidalReference, SlidingSurface, SwitchingLaw, System, ToScalar,
-        TruePlant, Truth, Watcher, lit, scalar_free, simulate, simulate_sampled, simulate_with, to_f64, watch,
+        LoopState, Measurement, MultiInputController, MultiInputDisturbance, MultiInputLoop, MultiInputObserver,
+        MultiInputOutput, MultiInputPlant, MultiInputTerms, MultiInputTruth, OdeState, ParameterError, Plant, Recorder,
+        Reference, RunEnd, RunSettings, SampledSettings, Scalar, SimError, SingleInput, SinusoidalReference,
+        SlidingSurface, SwitchingLaw, System, ToScalar, TruePlant, Truth, Watcher, lit, scalar_free, simulate,
+        simulate_sampled, simulate_with, to_f64, watch,
     };
     pub use dobc_io::{CsvSink, RowSink};
     pub use dobc_observers::{
         ExosystemObserver, ExtendedStateObserver, FnGain, LinearGain, Ndo, NoObserver, SuperTwistingObserver,
-        UncertaintyDisturbanceEstimator,
+        UncertaintyDisturbanceEstimator, VectorNdo,
     };
     pub use dobc_plants::{
-        ConstantDisturbance, FnDisturbance, Gyro, InvertedPendulum, Ramp, SineOfStateProduct, SingleLinkArm, Sinusoid,
-        Sum, ZeroDisturbance,
+        ConstantDisturbance, ConstantVectorDisturbance, FnDisturbance, FnVectorDisturbance, Gyro, InvertedPendulum,
+        QuadrotorAttitude, Ramp, SineOfStateProduct, SingleLinkArm, Sinusoid, Sum, TwoLinkArm, ZeroDisturbance,
     };
     pub use dobc_study::compare::{Study, StudyReport, StudySettings, Units};
     pub use dobc_study::sweep::{LoopSweep, SampleOutcome, Shard, VaryRange};
