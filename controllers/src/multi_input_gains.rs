@@ -2,7 +2,7 @@
 
 use alloc::format;
 use dobc_core::nalgebra::SVector;
-use dobc_core::{ParameterError, Scalar, lit, require_finite, require_positive, to_f64};
+use dobc_core::{ParameterError, Scalar, ToScalar, cast, cast_matrix, lit, require_finite, require_positive, to_f64};
 
 /// Gains of the multi-input SMC ([`crate::MultiInputSmc`], method §4.1):
 ///
@@ -82,6 +82,22 @@ impl<T: Scalar, const M: usize> MultiInputSmcGains<T, M> {
     /// The threshold on the smallest singular value of C G1.
     pub fn min_singular_value(&self) -> T {
         self.min_singular_value
+    }
+}
+
+impl<T: Scalar, const M: usize> ToScalar for MultiInputSmcGains<T, M> {
+    type With<U: Scalar> = MultiInputSmcGains<U, M>;
+    /// Rebuilds the gains over `U`; gains made with
+    /// [`MultiInputSmcGains::outside_theorem`] stay outside it.
+    fn to_scalar<U: Scalar>(&self) -> Result<MultiInputSmcGains<U, M>, ParameterError> {
+        let (eta, kappa) = (cast_matrix(&self.eta), cast::<T, U>(self.kappa));
+        let inside = self.eta.iter().all(|v| to_f64(*v) > 0.0) && to_f64(self.kappa) >= 0.25;
+        let gains = if inside {
+            MultiInputSmcGains::new(eta)?.with_kappa(kappa)?
+        } else {
+            MultiInputSmcGains::outside_theorem(eta, kappa)?
+        };
+        gains.with_min_singular_value(cast(self.min_singular_value))
     }
 }
 

@@ -1,17 +1,16 @@
 //! The sliding-mode controller for the multi-input class (method §4.1).
 
-use crate::MultiInputSmcGains;
-use alloc::format;
-use dobc_core::multi_input::linalg::{smallest_singular_value, solve, symmetric_eigenvalues};
+use crate::{MultiInputSmcGains, MultiInputSurface};
+use dobc_core::multi_input::linalg::{solve, symmetric_eigenvalues};
 use dobc_core::multi_input::{mat_mul, mat_vec};
 use dobc_core::nalgebra::{SMatrix, SVector};
 use dobc_core::{
     EvalError, MultiInputAction, MultiInputController, MultiInputControllerInput, ParameterError, ReferencePoint,
-    Scalar, SwitchingLaw, finite_at_least, lit, require_finite, require_positive, to_f64,
+    Scalar, SwitchingLaw, ToScalar, lit,
 };
 
-/// Eq. (14) in matrix form (method §4.1), with the surface σ = C(x − x_d)
-/// ∈ Rᴹ and a switching law per channel:
+/// Eq. (14) in matrix form (method §4.1), on the surface σ = C(x − x_d)
+/// ∈ Rᴹ ([`MultiInputSurface`]) with a switching law per channel:
 ///
 /// ```text
 /// u = −(C G1)⁻¹ [ C f − C ẋ_d + η ∘ s(σ) + C G2 d̂ + κ Γ Λₛ⁻¹ Γᵀ σ ],   Γ = C G2, Λₛ = ½(L G2 + (L G2)ᵀ)
@@ -40,66 +39,35 @@ use dobc_core::{
 /// loops compute the same values (method §4.1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MultiInputSmc<T: Scalar, const N: usize, const M: usize, W> {
-    c: SMatrix<T, M, N>,
+    surface: MultiInputSurface<T, N, M>,
     switching: [W; M],
     gains: MultiInputSmcGains<T, M>,
 }
 
 impl<T: Scalar, const N: usize, const M: usize, W> MultiInputSmc<T, N, M, W> {
-    /// The controller with surface matrix `c` (M×N, every entry finite,
-    /// named `C[i][j]`), a switching law per channel and the gains. The
-    /// sliding dynamics C ė = 0 are the user's to make stable; for a
-    /// mechanical state use [`MultiInputSmc::mechanical`].
-    pub fn new(
-        c: SMatrix<T, M, N>,
-        switching: [W; M],
-        gains: MultiInputSmcGains<T, M>,
-    ) -> Result<Self, ParameterError> {
-        if M == 0 {
-            return Err(ParameterError::new("M", 0.0, ">= 1 (a surface needs an input)"));
+    /// The controller on `surface` with a switching law per channel and
+    /// the gains.
+    pub fn new(surface: MultiInputSurface<T, N, M>, switching: [W; M], gains: MultiInputSmcGains<T, M>) -> Self {
+        Self {
+            surface,
+            switching,
+            gains,
         }
-        for i in 0..M {
-            for j in 0..N {
-                require_finite(&format!("C[{i}][{j}]"), to_f64(c[(i, j)]))?;
-            }
-        }
-        Ok(Self { c, switching, gains })
     }
 
-    /// The surface of a mechanical state x = [q, q̇] (N = 2M):
-    /// σ = Λ (q − q_d) + (q̇ − q̇_d), C = [diag(λ), I], every λⱼ finite
-    /// and positive: on σ = 0 each joint error decays as e^{−λⱼ t}. N ≠ 2M
-    /// is refused naming `N`.
+    /// The controller on the mechanical surface
+    /// [`MultiInputSurface::mechanical`]`(lambda)`.
     pub fn mechanical(
         lambda: SVector<T, M>,
         switching: [W; M],
         gains: MultiInputSmcGains<T, M>,
     ) -> Result<Self, ParameterError> {
-        if N != 2 * M {
-            return Err(ParameterError::new(
-                "N",
-                N as f64,
-                format!("= 2 M = {} (x = [q, q_dot])", 2 * M),
-            ));
-        }
-        for (j, v) in lambda.iter().enumerate() {
-            require_positive(&format!("lambda[{j}]"), to_f64(*v))?;
-        }
-        let c = SMatrix::<T, M, N>::from_fn(|i, j| {
-            if j == i {
-                lambda[i]
-            } else if j == M + i {
-                T::one()
-            } else {
-                T::zero()
-            }
-        });
-        Self::new(c, switching, gains)
+        Ok(Self::new(MultiInputSurface::mechanical(lambda)?, switching, gains))
     }
 
-    /// The surface matrix C.
-    pub fn surface(&self) -> &SMatrix<T, M, N> {
-        &self.c
+    /// The surface.
+    pub fn surface(&self) -> &MultiInputSurface<T, N, M> {
+        &self.surface
     }
 
     /// The switching laws, one per channel.
@@ -127,34 +95,23 @@ impl<T: Scalar, const N: usize, const M: usize, const P: usize, W: SwitchingLaw<
         _state: &(),
     ) -> Result<MultiInputAction<T, M, ()>, EvalError> {
         let (t, x, terms) = (input.t, input.x, input.terms);
-        let c = &self.c;
-        let b = mat_mul(c, &terms.g1);
-        let smallest = smallest_singular_value(&b);
-        if !finite_at_least(smallest, self.gains.min_singular_value()) {
-            return Err(EvalError::singular_input_gain(
-                t,
-                x,
-                smallest,
-                self.gains.min_singular_value(),
-            ));
-        }
-        let sigma = mat_vec(c, &(x - input.reference.state));
-        let drift = mat_vec(c, &terms.f) - mat_vec(c, &input.reference.rate);
+        let k = self.surface.evaluate(input, self.gains.min_singular_value())?;
+        let (sigma, drift) = (k.sigma, k.drift);
         let eta = self.gains.eta();
         let mut bracket = SVector::<T, M>::from_fn(|j, _| drift[j] + self.switching[j].reaching(eta[j], sigma[j]));
         if let Some(est) = input.estimate {
-            let gamma = mat_mul(c, &terms.g2);
+            let gamma = mat_mul(self.surface.matrix(), &terms.g2);
             let coupling = mat_vec(&gamma, &est.d_hat);
             bracket += match est.error_gain {
                 Some(lambda) => coupling + self.coupling_damping(t, x, &gamma, &lambda, &sigma)?,
                 None => coupling,
             };
         }
-        let Some(v) = solve(&b, &bracket) else {
+        let Some(v) = solve(&k.input_gain, &bracket) else {
             return Err(EvalError::singular_input_gain(
                 t,
                 x,
-                smallest,
+                k.smallest_singular_value,
                 self.gains.min_singular_value(),
             ));
         };
@@ -193,5 +150,25 @@ impl<T: Scalar, const N: usize, const M: usize, W> MultiInputSmc<T, N, M, W> {
                 symmetric_eigenvalues(&symmetric)[0],
             )),
         }
+    }
+}
+
+impl<T: Scalar, const N: usize, const M: usize, W: ToScalar> ToScalar for MultiInputSmc<T, N, M, W> {
+    type With<U: Scalar> = MultiInputSmc<U, N, M, W::With<U>>;
+    fn to_scalar<U: Scalar>(&self) -> Result<Self::With<U>, ParameterError> {
+        let mut converted = self.switching.each_ref().map(|w| w.to_scalar::<U>());
+        if let Some(Err(e)) = converted.iter_mut().find(|r| r.is_err()) {
+            return Err(e.clone());
+        }
+        let switching = converted.map(|r| match r {
+            Ok(w) => w,
+            // Every entry is `Ok`: the first `Err` returned above.
+            Err(_) => unreachable!("checked above"),
+        });
+        Ok(MultiInputSmc::new(
+            self.surface.to_scalar()?,
+            switching,
+            self.gains.to_scalar()?,
+        ))
     }
 }

@@ -65,7 +65,7 @@ fn v_dot_and_bound(lp: &ArmLoop, t: f64, s: &State) -> (f64, f64, f64) {
     let rate = lp.rate(t, s).unwrap();
     let sigma = rate.output.sigma.unwrap();
     let d_tilde = rate.output.d - rate.output.d_hat.unwrap();
-    let c = lp.controller.surface();
+    let c = lp.controller.surface().matrix();
     let sigma_dot = c * (rate.derivative.x - lp.reference.at(t).rate);
     // d̃̇ = −d̂̇ = −(ż + L ẋ) for a constant d.
     let d_tilde_dot = -(rate.derivative.observer + lp.observer.gain() * rate.derivative.x);
@@ -108,7 +108,7 @@ fn kappa_below_a_quarter_breaks_the_bound_where_the_square_is_zero() {
     let arm = TwoLinkArm::<f64>::slotine_li();
     let terms = arm.terms(&x);
     let lp = arm_loop(0.1);
-    let c = *lp.controller.surface();
+    let c = *lp.controller.surface().matrix();
     let gamma: Matrix2<f64> = c * terms.g2;
     let lambda: Matrix2<f64> = lp.observer.gain() * terms.g2;
     let lambda_s = (lambda + lambda.transpose()) * 0.5;

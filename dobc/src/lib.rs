@@ -88,8 +88,8 @@ pub use dobc_validation as validation;
 pub mod prelude {
     pub use dobc_controllers::{
         AdaptiveSmcController, IntegralSurface, LinearSurface, MultiInputSmc, MultiInputSmcGains,
-        NonsingularTerminalSurface, ReachingLaw, Saturation, Sign, SmcController, SmcGains, SuperTwistingController,
-        SuperTwistingGains, Tanh,
+        MultiInputSuperTwisting, MultiInputSurface, NonsingularTerminalSurface, ReachingLaw, Saturation, Sign,
+        SmcController, SmcGains, SuperTwistingController, SuperTwistingGains, Tanh,
     };
     pub use dobc_core::nalgebra::{self, SMatrix, SVector, Vector1, Vector2, Vector3};
     pub use dobc_core::{
