@@ -53,3 +53,76 @@ fn thrust_differences_give_the_roll_and_pitch_torques() {
     p.inertia[2] = -1.0;
     assert_eq!(QuadrotorAttitude::new(p).unwrap_err().name, "Izz");
 }
+
+/// The attitude held at φ = 0.1, θ = −0.05, ψ = 0.2 rad through a step
+/// wind-gust torque from t = 1 s, with or without the vector NDO; the
+/// attitude error and d − d̂ after 5 s.
+fn hold(with_observer: bool) -> (f64, f64) {
+    use dobc_controllers::{MultiInputSmc, MultiInputSmcGains, Saturation};
+    use dobc_core::{ConstantReference, MultiInputLoop, MultiInputTruth, Rk4};
+    use dobc_observers::{NoObserver, VectorNdo};
+    use dobc_plants::FnVectorDisturbance;
+
+    let quad = QuadrotorAttitude::<f64>::luukkonen();
+    let [ixx, iyy, izz] = quad.parameters().inertia;
+    let gust = |t: f64, _x: &SVector<f64, 6>| {
+        if t >= 1.0 {
+            Vector3::new(0.02, -0.01, 0.005)
+        } else {
+            Vector3::zeros()
+        }
+    };
+    let truth = MultiInputTruth::new(quad, FnVectorDisturbance(gust));
+    let sat = Saturation::new(0.05).unwrap();
+    // η = 1 rad/s² per channel, below what the gust gives σ̇: d/I =
+    // (4.1, 2.1, 0.57) rad/s².
+    let smc = MultiInputSmc::mechanical(
+        Vector3::new(4.0, 4.0, 4.0),
+        [sat, sat, sat],
+        MultiInputSmcGains::new(Vector3::new(1.0, 1.0, 1.0)).unwrap(),
+    )
+    .unwrap();
+    let target = SVector::<f64, 6>::from_column_slice(&[0.1, -0.05, 0.2, 0.0, 0.0, 0.0]);
+    let reference = ConstantReference::new(target).unwrap();
+    let h = 1e-3;
+    let x0 = SVector::<f64, 6>::zeros();
+    if with_observer {
+        // p = L x with L = 20 diag(Ixx, Iyy, Izz) on the rates: Λ = L G2 = 20 I.
+        let mut l = dobc_core::nalgebra::SMatrix::<f64, 3, 6>::zeros();
+        for (j, inertia) in [ixx, iyy, izz].into_iter().enumerate() {
+            l[(j, j + 3)] = 20.0 * inertia;
+        }
+        let lp = MultiInputLoop::new(truth, VectorNdo::new(l).unwrap(), smc, reference);
+        let mut s = lp.initial_state(x0, Vector3::zeros());
+        let mut out = None;
+        for n in 0..5000 {
+            let (next, o) = Rk4.step(&lp, f64::from(n) * h, &s, h).unwrap();
+            (s, out) = (next, Some(o));
+        }
+        let o = out.unwrap();
+        (
+            (s.x - target).fixed_rows::<3>(0).amax(),
+            (o.d - o.d_hat.unwrap()).amax(),
+        )
+    } else {
+        let lp = MultiInputLoop::new(truth, NoObserver, smc, reference);
+        let mut s = lp.initial_state(x0, Vector3::zeros());
+        for n in 0..5000 {
+            s = Rk4.step(&lp, f64::from(n) * h, &s, h).unwrap().0;
+        }
+        ((s.x - target).fixed_rows::<3>(0).amax(), f64::NAN)
+    }
+}
+
+#[test]
+fn the_observer_holds_the_attitude_through_a_gust() {
+    let (error, d_error) = hold(true);
+    // With d̂ → d the loop keeps |σⱼ| ≤ φ = 0.05, so each angle within
+    // φ/λ = 0.0125 rad of its target (method §2 per channel), and at rest
+    // σ → 0; d̃ decays as e^{−20 t} after the step at 1 s, 4 s before.
+    assert!(error < 1e-3, "attitude error {error:e} rad");
+    assert!(d_error < 1e-6, "|d - d_hat| = {d_error:e} N m");
+    // Without the observer the gust outweighs η: the error leaves the band.
+    let (error, _) = hold(false);
+    assert!(error > 0.0125, "attitude error {error:e} rad without the observer");
+}
