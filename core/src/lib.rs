@@ -21,6 +21,11 @@
 //! [`Approximator`] (the basis φ(x) of Δf̂ = Ŵᵀφ) and [`AdaptiveLaw`]s (the
 //! update laws of Ŵ, ε̂, ρ̂), whose estimates are controller state.
 //!
+//! The multi-input class ẋ = f + Δf + G1 (u + Δu) + G2 d, u ∈ Rᴹ, d ∈ Rᴾ
+//! (method §4.1), has its own layer, [`multi_input`]: the plant, truth,
+//! observer and controller traits, the kernel and [`MultiInputLoop`];
+//! [`SingleInput`] makes a single-input component its M = P = 1 case.
+//!
 //! Everything is generic over `T: `[`Scalar`] (f32, f64, dual numbers) and
 //! over the state size `N` by const generics; nothing on the per-step path
 //! allocates or goes through a trait object.
