@@ -102,6 +102,50 @@ impl<T: Scalar, const N: usize, const M: usize> MultiInputSurface<T, N, M> {
     }
 }
 
+impl<T: Scalar, const N: usize, const M: usize> MultiInputSurface<T, N, M> {
+    /// The design check of invertibility over a region (method §4.1): the
+    /// smallest singular value of C G1(x) over the given `states` (a grid
+    /// of the region, say), with the state where it is smallest. Below
+    /// `threshold` (the controller's, e.g.
+    /// [`crate::MultiInputSmcGains::min_singular_value`]) it is a
+    /// [`ParameterError`] on `C` naming the value, the threshold and the
+    /// state; a non-finite value is refused the same way. No states: an
+    /// error on `states`.
+    pub fn check_invertible_over<Q, const P: usize>(
+        &self,
+        plant: &Q,
+        states: impl IntoIterator<Item = SVector<T, N>>,
+        threshold: f64,
+    ) -> Result<(f64, SVector<T, N>), ParameterError>
+    where
+        Q: dobc_core::MultiInputPlant<T, N, M, P>,
+    {
+        let mut worst: Option<(f64, SVector<T, N>)> = None;
+        for x in states {
+            let value = to_f64(smallest_singular_value(&mat_mul(&self.c, &plant.terms(&x).g1)));
+            let value = if value.is_finite() { value } else { f64::NEG_INFINITY };
+            if worst.as_ref().is_none_or(|(w, _)| value < *w) {
+                worst = Some((value, x));
+            }
+        }
+        let Some((value, x)) = worst else {
+            return Err(ParameterError::new("states", 0.0, "at least one state to check"));
+        };
+        if value >= threshold {
+            Ok((value, x))
+        } else {
+            let at: alloc::vec::Vec<f64> = x.iter().map(|v| to_f64(*v)).collect();
+            Err(ParameterError::new(
+                "C",
+                value,
+                format!(
+                    "such that the smallest singular value of C G1(x) is finite and >= {threshold:e} over the region; it is {value:e} at x = {at:?}"
+                ),
+            ))
+        }
+    }
+}
+
 impl<T: Scalar, const N: usize, const M: usize> ToScalar for MultiInputSurface<T, N, M> {
     type With<U: Scalar> = MultiInputSurface<U, N, M>;
     fn to_scalar<U: Scalar>(&self) -> Result<MultiInputSurface<U, N, M>, ParameterError> {

@@ -17,7 +17,7 @@ proptest! {
         prop_assert_eq!(h[(0, 1)], h[(1, 0)]);
         prop_assert!(h[(0, 0)] > 0.0);
         // By hand for these parameters: H11 = 1.666 + cos q2, H22 = 0.333,
-        // H12 = 0.333 + 0.5 cos q2, so det H = 0.4439 − 0.25 cos² q2 ≥ 0.1939.
+        // H12 = 0.333 + 0.5 cos q2, so det H = 0.443889 − 0.25 cos² q2 ≥ 0.193889.
         let det = h[(0, 0)] * h[(1, 1)] - h[(0, 1)] * h[(1, 0)];
         prop_assert!(det > 0.1938, "det H = {} at q2 = {}", det, q2);
     }
