@@ -13,7 +13,7 @@ fn the_two_link_arm_keeps_its_authority_everywhere() {
     // singular value is 1 / λmax(H). H depends on q2 alone and λmax is
     // largest at q2 = 0, where H = [[2.666, 0.833], [0.833, 0.333]]:
     // trace 2.999, det 0.193889 (method §6.2), λmax = (2.999 +
-    // √(2.999² − 4 · 0.193889)) / 2 = 2.932892, so σ_min = 0.340961.
+    // √(2.999² − 4 · 0.193889)) / 2 = 2.932892, so σ_min = 0.340960 (0.34096045).
     let surface = MultiInputSurface::<f64, 4, 2>::mechanical(Vector2::new(2.0, 2.0)).unwrap();
     let grid = (-20..=20)
         .flat_map(|i| (-20..=20).map(move |j| Vector4::new(f64::from(i) * 0.15, f64::from(j) * 0.15, 0.3, -0.2)));

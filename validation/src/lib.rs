@@ -27,6 +27,14 @@
 //! - **A whole loop** ([`verify_loop`]): a claim along an RK4 run of any
 //!   user [`dobc_core::ClosedLoop`] (any N, built on `f64`) and searched
 //!   around it: what `dobc verify` does for a scenario.
+//! - **The multi-input loop** ([method §4.1](dobc_core::method#41-multi-input-systems)): the same checks on a
+//!   [`dobc_core::MultiInputLoop`] through the counterpart contract
+//!   [`MultiInputLyapunovFunction`] ([`check_multi_input_state`],
+//!   [`find_multi_input_counterexample`], [`check_multi_input_trajectory`],
+//!   [`multi_input_loop_points`], [`mechanical_designs`]); the matrix
+//!   Theorem 1 ([`MultiInputTheorem1`]); the design checks of C G1, L G2 and
+//!   the gains ([`design::check_input_gain_over`],
+//!   [`design::check_error_matrix_over`], [`design::check_multi_input_gains`]).
 //! - **Scenarios**: `dobc verify NAME` lives in dobc-scenarios'
 //!   `verify` feature (`dobc_scenarios::verify`), a client of this crate.
 //!
@@ -66,6 +74,18 @@ mod checker;
 mod claims;
 
 pub use checker::claim::{Bound, ClaimError, Jet, LyapunovFunction, PointSignals};
+pub use checker::multi_input::claim::{MultiInputLyapunovFunction, MultiInputPointSignals, VectorJet};
+pub use checker::multi_input::pointwise::{
+    MultiInputLoopPoint, MultiInputPointReport, check_multi_input_point, check_multi_input_state, multi_input_state_at,
+};
+pub use checker::multi_input::search::{
+    MultiInputCounterexample, MultiInputFailure, MultiInputSearchFailed, MultiInputSearchPassed,
+    find_multi_input_counterexample, multi_input_point_failure,
+};
+pub use checker::multi_input::strategies::{MechanicalDesign, mechanical_designs, multi_input_loop_points};
+pub use checker::multi_input::trajectory::{
+    MultiInputTrajectoryError, MultiInputTrajectoryReport, check_multi_input_trajectory,
+};
 pub use checker::out_of_line::OutOfLine;
 pub use checker::pointwise::{
     DEFAULT_RTOL, LoopPoint, PointError, PointReport, Violation, check_point, check_state, evaluate_with_rate,
@@ -86,6 +106,7 @@ pub use checker::verify_loop::{
 };
 pub use claims::disturbance_class::DisturbanceClass;
 pub use claims::theorem1::Theorem1;
+pub use claims::theorem1_multi_input::MultiInputTheorem1;
 pub use claims::{chaos, design, observer_error, super_twisting, theorem2};
 pub use num_dual::Dual64;
 

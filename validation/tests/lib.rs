@@ -9,6 +9,8 @@ mod design;
 mod downstream;
 mod fuzz;
 mod layers;
+mod multi_input_design;
+mod multi_input_theorem1;
 mod observer_error;
 mod pointwise;
 mod scalar_conversion;

@@ -3,6 +3,7 @@
 //! claims, in `src/claims/`, build on this tree, never the reverse).
 
 pub mod claim;
+pub mod multi_input;
 pub mod out_of_line;
 pub mod pointwise;
 pub mod sampled_trajectory;

@@ -125,24 +125,31 @@ impl<const N: usize> PointReport<N> {
 
     /// The violation at this point, if any.
     pub fn violation(&self) -> Option<Violation> {
-        let b = self.bound.value()?;
-        if self.v_dot > b + self.tolerance {
-            return Some(Violation::BoundExceeded {
-                v_dot: self.v_dot,
-                bound: b,
-                excess: self.v_dot - b,
-                tolerance: self.tolerance,
-            });
-        }
-        if matches!(self.bound, Bound::Decrease(_)) && self.v_dot > self.tolerance {
-            return Some(Violation::NotDecreasing {
-                v_dot: self.v_dot,
-                bound: b,
-                tolerance: self.tolerance,
-            });
-        }
-        None
+        violation_of(&self.bound, self.v_dot, self.tolerance)
     }
+}
+
+/// The violation of `bound` by V̇ = `v_dot` at `tolerance`, if any: V̇ > B +
+/// tolerance, or V̇ > tolerance where a decrease is claimed. The one
+/// comparison of the single-input and the multi-input checks.
+pub(crate) fn violation_of(bound: &Bound, v_dot: f64, tolerance: f64) -> Option<Violation> {
+    let b = bound.value()?;
+    if v_dot > b + tolerance {
+        return Some(Violation::BoundExceeded {
+            v_dot,
+            bound: b,
+            excess: v_dot - b,
+            tolerance,
+        });
+    }
+    if matches!(bound, Bound::Decrease(_)) && v_dot > tolerance {
+        return Some(Violation::NotDecreasing {
+            v_dot,
+            bound: b,
+            tolerance,
+        });
+    }
+    None
 }
 
 fn real(v: f64) -> Dual64 {
@@ -188,19 +195,10 @@ where
     S: OdeState<Dual64>,
     V: LyapunovFunction<Dual64, S, N>,
 {
-    // s + ε F(s): the derivative part of every component is its rate.
-    let mut moved = state.clone();
-    moved.add_scaled(Dual64::new(0.0, 1.0), &rate.derivative);
-    let t_moved = Dual64::new(t, 1.0);
-    let along = lp.rate(t_moved, &moved)?;
-    let mut v = 0.0;
-    let mut v_dot = 0.0;
-    let mut scale = 0.0;
-    claim.terms(t_moved, &moved, &along.output, &mut |term| {
-        v += term.re;
-        v_dot += term.eps;
-        scale += term.eps.abs();
-    })?;
+    let (t_moved, moved, along) = along_flow(lp, t, state, &rate.derivative)?;
+    let mut sums = TermSums::default();
+    claim.terms(t_moved, &moved, &along.output, &mut |term| sums.add(term))?;
+    let TermSums { v, v_dot, scale } = sums;
     let o = &along.output;
     let signals = PointSignals {
         t,
@@ -216,7 +214,7 @@ where
         state: flat(state),
     };
     let bound = claim.bound(&signals);
-    let tolerance = rtol * (scale + bound.value().map_or(0.0, f64::abs)) + f64::MIN_POSITIVE;
+    let tolerance = tolerance_of(rtol, scale, &bound);
     Ok(PointReport {
         signals,
         v,
@@ -227,8 +225,57 @@ where
     })
 }
 
+/// The loop evaluated at (t + ε, s + ε F(s)), F = `derivative`: the dual
+/// part of every signal is then its total time derivative along the flow.
+/// Returns t + ε, the moved state and the loop's rate there (any loop
+/// output: single- or multi-input).
+#[allow(clippy::type_complexity)]
+pub(crate) fn along_flow<L, S, O>(
+    lp: &L,
+    t: f64,
+    state: &S,
+    derivative: &S,
+) -> Result<(Dual64, S, Rate<S, O>), EvalError>
+where
+    L: System<Dual64, State = S, Output = O>,
+    S: OdeState<Dual64>,
+{
+    let mut moved = state.clone();
+    moved.add_scaled(Dual64::new(0.0, 1.0), derivative);
+    let t_moved = Dual64::new(t, 1.0);
+    let along = lp.rate(t_moved, &moved)?;
+    Ok((t_moved, moved, along))
+}
+
+/// V = Σ Vₖ, V̇ = Σ V̇ₖ and the scale Σ |V̇ₖ| of the terms of a claim
+/// evaluated along the flow.
+#[derive(Default)]
+pub(crate) struct TermSums {
+    /// V.
+    pub(crate) v: f64,
+    /// V̇.
+    pub(crate) v_dot: f64,
+    /// Σ |V̇ₖ|.
+    pub(crate) scale: f64,
+}
+
+impl TermSums {
+    /// Adds one term Vₖ (value and rate in its dual parts).
+    pub(crate) fn add(&mut self, term: Dual64) {
+        self.v += term.re;
+        self.v_dot += term.eps;
+        self.scale += term.eps.abs();
+    }
+}
+
+/// The comparison's tolerance rtol · (scale + |B|) (plus the smallest
+/// positive f64, so that 0 ≤ 0 passes).
+pub(crate) fn tolerance_of(rtol: f64, scale: f64, bound: &Bound) -> f64 {
+    rtol * (scale + bound.value().map_or(0.0, f64::abs)) + f64::MIN_POSITIVE
+}
+
 /// Every component's value, in order.
-fn flat<S: OdeState<Dual64>>(s: &S) -> Vec<f64> {
+pub(crate) fn flat<S: OdeState<Dual64>>(s: &S) -> Vec<f64> {
     let mut out = Vec::with_capacity(s.dim());
     s.for_each_component(&mut |v| out.push(v.re));
     out
@@ -236,7 +283,7 @@ fn flat<S: OdeState<Dual64>>(s: &S) -> Vec<f64> {
 
 /// The first N components of a state: the plant state, which
 /// [`OdeState::for_each_component`] visits first in a [`LoopState`].
-fn head<S: OdeState<Dual64>, const N: usize>(s: &S) -> SVector<f64, N> {
+pub(crate) fn head<S: OdeState<Dual64>, const N: usize>(s: &S) -> SVector<f64, N> {
     let mut out = SVector::<f64, N>::from_element(f64::NAN);
     let mut k = 0;
     s.for_each_component(&mut |v| {

@@ -176,14 +176,59 @@ where
     V: LyapunovFunction<Dual64, LoopState<Dual64, N, O::State, C::State>, N>,
     G: Strategy<Value = LoopPoint<N>>,
 {
+    let relative = |r: &PointReport<N>| {
+        r.margin()
+            .map(|m| m / (r.tolerance + r.bound.value().map_or(0.0, f64::abs)))
+    };
+    match run_search(
+        strategy,
+        config,
+        |point| point_failure(lp, claim, point, rtol),
+        relative,
+    ) {
+        Ok((cases, tightest)) => Ok(SearchPassed { cases, tightest }),
+        Err(Searched::Failed(point, failure)) => Err(SearchFailed::Counterexample(Box::new(Counterexample {
+            point,
+            failure,
+        }))),
+        Err(Searched::Aborted(reason)) => Err(SearchFailed::Aborted(reason)),
+    }
+}
+
+/// What [`run_search`] found when it passed: the cases evaluated and the
+/// smallest relative margin with its point.
+pub(crate) type Passed<Pt> = (u32, Option<(f64, Pt)>);
+
+/// How [`run_search`] ended when it did not pass.
+pub(crate) enum Searched<Pt, F> {
+    /// The shrunk point and its failure, re-evaluated.
+    Failed(Pt, F),
+    /// proptest gave up, or the shrunk point did not fail again.
+    Aborted(String),
+}
+
+/// The search of any closed loop's points (single- or multi-input): random
+/// points of `strategy`, each evaluated by `evaluate` (a report, or a
+/// failure); the first failure shrunk by proptest and re-evaluated. Returns
+/// the cases evaluated and the smallest `relative(report)` with its point.
+pub(crate) fn run_search<Pt, Rep, F, G>(
+    strategy: &G,
+    config: Config,
+    evaluate: impl Fn(&Pt) -> Result<Rep, F>,
+    relative: impl Fn(&Rep) -> Option<f64>,
+) -> Result<Passed<Pt>, Searched<Pt, F>>
+where
+    Pt: Clone + std::fmt::Debug,
+    F: std::fmt::Display,
+    G: Strategy<Value = Pt>,
+{
     let mut runner = TestRunner::new(config);
-    let tightest: RefCell<Option<(f64, LoopPoint<N>)>> = RefCell::new(None);
+    let tightest: RefCell<Option<(f64, Pt)>> = RefCell::new(None);
     let evaluated = Cell::new(0u32);
-    let result = runner.run(strategy, |point| match point_failure(lp, claim, &point, rtol) {
+    let result = runner.run(strategy, |point| match evaluate(&point) {
         Ok(report) => {
             evaluated.set(evaluated.get().saturating_add(1));
-            if let Some(m) = report.margin() {
-                let rel = m / (report.tolerance + report.bound.value().map_or(0.0, f64::abs));
+            if let Some(rel) = relative(&report) {
                 let mut t = tightest.borrow_mut();
                 if t.as_ref().is_none_or(|(best, _)| rel < *best) {
                     *t = Some((rel, point));
@@ -194,26 +239,15 @@ where
         Err(failure) => Err(TestCaseError::fail(failure.to_string())),
     });
     match result {
-        Ok(()) => Ok(SearchPassed {
-            cases: evaluated.get(),
-            tightest: tightest.into_inner(),
-        }),
-        Err(TestError::Fail(_, point)) => {
-            let failure = match point_failure(lp, claim, &point, rtol) {
-                Err(f) => f,
-                // The shrunk point failed inside the runner; evaluation is
-                // deterministic, so it fails again. Should it not, say so.
-                Ok(_) => {
-                    return Err(SearchFailed::Aborted(format!(
-                        "the shrunk point {point:?} failed in the search but not when re-evaluated"
-                    )));
-                }
-            };
-            Err(SearchFailed::Counterexample(Box::new(Counterexample {
-                point,
-                failure,
-            })))
-        }
-        Err(TestError::Abort(reason)) => Err(SearchFailed::Aborted(reason.to_string())),
+        Ok(()) => Ok((evaluated.get(), tightest.into_inner())),
+        Err(TestError::Fail(_, point)) => match evaluate(&point) {
+            Err(f) => Err(Searched::Failed(point, f)),
+            // The shrunk point failed inside the runner; evaluation is
+            // deterministic, so it fails again. Should it not, say so.
+            Ok(_) => Err(Searched::Aborted(format!(
+                "the shrunk point {point:?} failed in the search but not when re-evaluated"
+            ))),
+        },
+        Err(TestError::Abort(reason)) => Err(Searched::Aborted(reason.to_string())),
     }
 }

@@ -40,7 +40,9 @@ use proptest::prelude::*;
 
 /// The box of closed-loop points a claim is checked over: plant states in
 /// [lower, upper], times in [0, t_max], and d̃ = a σ + b with
-/// |a| ≤ `d_tilde_per_sigma`, |b| ≤ `d_tilde_offset` (see [`LoopPoint`]).
+/// |a| ≤ `d_tilde_per_sigma`, |b| ≤ `d_tilde_offset` (see [`LoopPoint`]); for
+/// a multi-input point d̃ = A σ + b, the same bounds on every entry of A and
+/// b (`multi_input_loop_points`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Region<const N: usize> {
     /// Lower corner of the plant-state box.

@@ -9,4 +9,5 @@ pub mod disturbance_class;
 pub mod observer_error;
 pub mod super_twisting;
 pub mod theorem1;
+pub mod theorem1_multi_input;
 pub mod theorem2;

@@ -122,6 +122,42 @@ pub enum DesignError {
         /// Where.
         worst_x: Vec<f64>,
     },
+    /// The smallest singular value of C G1(x) is below the threshold (or
+    /// not a number) somewhere in the region ([method §4.1](dobc_core::method#41-multi-input-systems)).
+    #[error(
+        "C G1(x) is near singular: its smallest singular value {min_singular_value:e} < threshold {threshold:e} at x = {x:?} (the minimum over the grid; {failing} of {sampled} sampled points fail)"
+    )]
+    InputGainSingular {
+        /// Where the smallest singular value is smallest.
+        x: Vec<f64>,
+        /// That value.
+        min_singular_value: f64,
+        /// The threshold.
+        threshold: f64,
+        /// Failing sample points.
+        failing: usize,
+        /// Sampled points.
+        sampled: usize,
+    },
+    /// −L G2(x) has an eigenvalue with real part ≥ 0 at a sample point
+    /// ([method §4.1](dobc_core::method#41-multi-input-systems)).
+    #[error("-L G2(x) is not Hurwitz at x = {x:?}: its eigenvalues (re, im) are {eigenvalues:?}")]
+    ErrorMatrixNotHurwitz {
+        /// The point.
+        x: Vec<f64>,
+        /// The eigenvalues of −L G2 there.
+        eigenvalues: Vec<(f64, f64)>,
+    },
+    /// A gain outside the theorem's condition.
+    #[error("`{name}` = {value} must be {bound}")]
+    Gain {
+        /// The gain (`eta[j]`, `kappa`).
+        name: String,
+        /// Its value.
+        value: f64,
+        /// The bound it broke.
+        bound: String,
+    },
     /// The model could not be evaluated at a sample point.
     #[error("the model cannot be evaluated at x = {x:?}: {reason}")]
     Model {

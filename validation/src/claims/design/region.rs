@@ -3,7 +3,7 @@
 
 use crate::checker::strategies::Region;
 use crate::claims::design::error::DesignError;
-use crate::claims::design::grid::grid_points;
+use crate::claims::design::grid::{grid_points, grid_state};
 use dobc_core::nalgebra::SVector;
 use dobc_core::{DisturbanceObserver, EvalError, Plant, VectorFields};
 
@@ -46,12 +46,7 @@ where
     let mut authority_fail: Option<(f64, f64, SVector<f64, N>)> = None;
     let (mut n_lambda, mut n_authority) = (0usize, 0usize);
     for k in 0..sampled {
-        let mut idx = k;
-        let x = SVector::<f64, N>::from_fn(|i, _| {
-            let j = idx % per_axis;
-            idx /= per_axis;
-            region.lower[i] + span[i] * j as f64 / (per_axis - 1) as f64
-        });
+        let x = grid_state(&region.lower, &region.upper, per_axis, k);
         let dist = (0..N)
             .map(|i| {
                 if span[i] > 0.0 {
