@@ -16,6 +16,8 @@
 //! - [`UncertaintyDisturbanceEstimator`]: the uncertainty and disturbance
 //!   estimator (UDE) of Zhong & Rees (2004), the unexplained part of ẋₙ
 //!   through the low-pass filter 1/(T s + 1);
+//! - [`ChannelEso`]: the ESO per input channel of a mechanical system
+//!   x = [q, q̇], a [`dobc_core::MultiInputObserver`] (method §4.1);
 //! - [`NoObserver`]: d̂ ≡ 0, the "without observer" comparison of Figure 1.
 //!
 //! Only the NDO (and the exosystem observer with m = 1, which is one) has
@@ -36,6 +38,7 @@
 
 extern crate alloc;
 
+mod channel_eso;
 mod eso;
 mod exosystem;
 mod exosystem_observer;
@@ -48,6 +51,7 @@ mod super_twisting;
 mod ude;
 mod vector_ndo;
 
+pub use channel_eso::ChannelEso;
 pub use eso::ExtendedStateObserver;
 pub use exosystem::Exosystem;
 pub use exosystem_observer::ExosystemObserver;
