@@ -21,6 +21,11 @@
 //! [`Approximator`] (the basis φ(x) of Δf̂ = Ŵᵀφ) and [`AdaptiveLaw`]s (the
 //! update laws of Ŵ, ε̂, ρ̂), whose estimates are controller state.
 //!
+//! The multi-input class ẋ = f + Δf + G1 (u + Δu) + G2 d, u ∈ Rᴹ, d ∈ Rᴾ
+//! (method §4.1), has its own layer, [`multi_input`]: the plant, truth,
+//! observer and controller traits, the kernel and [`MultiInputLoop`];
+//! [`SingleInput`] makes a single-input component its M = P = 1 case.
+//!
 //! Everything is generic over `T: `[`Scalar`] (f32, f64, dual numbers) and
 //! over the state size `N` by const generics; nothing on the per-step path
 //! allocates or goes through a trait object.
@@ -68,6 +73,7 @@ mod error;
 mod hurwitz;
 mod kernel;
 mod measurement;
+pub mod multi_input;
 mod noise;
 mod observer;
 mod plant;
@@ -100,6 +106,12 @@ pub use error::{EvalError, ParameterError, SimError, require_finite, require_non
 pub use hurwitz::{HurwitzError, routh_hurwitz};
 pub use kernel::{LoopOutput, Stage, StageOf, StagePoint, StageTime, TermsOf, evaluate_stage};
 pub use measurement::Measurement;
+pub use multi_input::{
+    MultiInputAction, MultiInputController, MultiInputControllerInput, MultiInputDisturbance, MultiInputEstimate,
+    MultiInputExogenous, MultiInputLoop, MultiInputObserver, MultiInputOutput, MultiInputPlant, MultiInputStage,
+    MultiInputStagePoint, MultiInputStageTime, MultiInputTerms, MultiInputTruePlant, MultiInputTrueRate,
+    MultiInputTruth, MultiInputUncertainty, SingleInput, evaluate_multi_input_stage,
+};
 pub use noise::GaussianNoise;
 pub use observer::{DisturbanceObserver, Estimate};
 pub use plant::{AffineTerms, CompanionTerms, Plant, VectorFields};
