@@ -32,6 +32,7 @@ mod bound_estimator;
 mod gains;
 mod integral_surface;
 mod linear_surface;
+mod lqr;
 mod reaching;
 mod regressor;
 mod smc;
@@ -47,6 +48,7 @@ pub use bound_estimator::{BoundEstimator, BoundTerm, InputBoundEstimator, NoBoun
 pub use gains::SmcGains;
 pub use integral_surface::IntegralSurface;
 pub use linear_surface::LinearSurface;
+pub use lqr::{LinearFeedforward, LqrController};
 pub use reaching::{Exponential, PowerRate, ReachingLaw, Saturation, Sign, Tanh};
 pub use regressor::{FnRegressor, Regressor, SquaredStates};
 pub use smc::{SmcController, SmcTerms};
