@@ -12,6 +12,10 @@
 //!   eq. 26; [`ErrorBoundLaw`], eq. 27) and an optional [`BoundEstimator`]
 //!   for Δu ([`InputBoundEstimator`] with [`InputBoundLaw`], eq. 28, or
 //!   [`NoBoundEstimator`]).
+//! - The baselines: [`LqrController`] (u = u* − Kᵀ(x − x_d) with the
+//!   linear model's feedforward; K from `dobc_design::lqr`, method §10.6)
+//!   and [`PidController`] (with back-calculation anti-windup, method
+//!   §10.7).
 //!
 //! And the parts they are built from:
 //!
@@ -33,6 +37,7 @@ mod gains;
 mod integral_surface;
 mod linear_surface;
 mod lqr;
+mod pid;
 mod reaching;
 mod regressor;
 mod smc;
@@ -49,6 +54,7 @@ pub use gains::SmcGains;
 pub use integral_surface::IntegralSurface;
 pub use linear_surface::LinearSurface;
 pub use lqr::{LinearFeedforward, LqrController};
+pub use pid::{AntiWindup, PidController};
 pub use reaching::{Exponential, PowerRate, ReachingLaw, Saturation, Sign, Tanh};
 pub use regressor::{FnRegressor, Regressor, SquaredStates};
 pub use smc::{SmcController, SmcTerms};

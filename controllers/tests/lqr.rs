@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{Chain, run};
+use common::{Chain, at, run};
 use dobc_controllers::LqrController;
 use dobc_core::nalgebra::{Vector1, Vector2};
 use dobc_core::{
@@ -63,28 +63,22 @@ fn feedforward_cancels_the_estimate_through_the_channel_gain() {
         state: Vector2::new(0.2, 0.05),
         rate: Vector2::new(0.05, -0.7),
     };
-    let terms = CompanionTerms::new(x, 0.0, 4.0, 1.5);
-    let input = ControllerInput {
-        t: 0.0,
-        x: &x,
-        reference: &reference,
-        terms: &terms,
-        estimate: None,
-    };
-    let u0 = lqr.control(&input, &()).unwrap().u;
     let e = x - reference.state;
     let off = reference.state - Vector2::new(0.1, 0.0);
     let expected = 0.5 - k().dot(&e) + (-0.7 - (-2.0 * off[0] + 0.5 * off[1])) / 4.0;
-    assert!((u0 - expected).abs() < 1e-15, "{u0} vs {expected}");
-    let with = ControllerInput {
-        estimate: Some(Estimate::with_error_gain(0.8, 1.0)),
-        ..input
-    };
-    let u1 = lqr.control(&with, &()).unwrap().u;
-    assert!((u1 - (u0 - 1.5 * 0.8 / 4.0)).abs() < 1e-15);
-    // Without feedforward the estimate is not used.
     let plain = LqrController::new(k()).unwrap();
-    assert_eq!(plain.control(&with, &()).unwrap().u, -k().dot(&(x - reference.state)));
+    at(x, reference, CompanionTerms::new(x, 0.0, 4.0, 1.5), |input| {
+        let u0 = lqr.control(input, &()).unwrap().u;
+        assert!((u0 - expected).abs() < 1e-15, "{u0} vs {expected}");
+        let with = ControllerInput {
+            estimate: Some(Estimate::with_error_gain(0.8, 1.0)),
+            ..*input
+        };
+        let u1 = lqr.control(&with, &()).unwrap().u;
+        assert!((u1 - (u0 - 1.5 * 0.8 / 4.0)).abs() < 1e-15);
+        // Without feedforward the estimate is not used.
+        assert_eq!(plain.control(&with, &()).unwrap().u, -k().dot(&e));
+    });
     // f32, every bound checked again.
     let lqr32 = lqr.to_scalar::<f32>().unwrap();
     assert_eq!(lqr32.feedforward().unwrap().1, 4.0_f32);

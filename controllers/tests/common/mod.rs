@@ -66,3 +66,20 @@ where
     .unwrap();
     rows
 }
+
+/// `f` of the controller input at (t = 0, `x`, `reference`) with the
+/// fields `terms` (no estimate).
+pub fn at<const N: usize, R>(
+    x: SVector<f64, N>,
+    reference: dobc_core::ReferencePoint<f64, N>,
+    terms: CompanionTerms<f64, N>,
+    f: impl FnOnce(&dobc_core::ControllerInput<'_, f64, N, CompanionTerms<f64, N>>) -> R,
+) -> R {
+    f(&dobc_core::ControllerInput {
+        t: 0.0,
+        x: &x,
+        reference: &reference,
+        terms: &terms,
+        estimate: None,
+    })
+}
