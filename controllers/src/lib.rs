@@ -16,6 +16,10 @@
 //!   linear model's feedforward; K from `dobc_design::lqr`, method §10.6)
 //!   and [`PidController`] (with back-calculation anti-windup, method
 //!   §10.7).
+//! - Second-order sliding modes on σ = x1 − x_d1 of a second-order plant:
+//!   [`SecondOrderController`] with the [`SecondOrderLaw`] [`Twisting`]
+//!   (Levant 1993; [`TwistingController`]) or [`QuasiContinuous`] (Levant
+//!   2005; [`QuasiContinuousController`]), method §10.8.
 //!
 //! And the parts they are built from:
 //!
@@ -38,11 +42,14 @@ mod integral_surface;
 mod linear_surface;
 mod lqr;
 mod pid;
+mod quasi_continuous;
 mod reaching;
 mod regressor;
+mod second_order;
 mod smc;
 mod super_twisting;
 mod terminal_surface;
+mod twisting;
 
 pub use adaptive_laws::{
     ErrorBoundLaw, ErrorBoundSignal, InputBoundLaw, InputBoundSignal, Modification, WeightLaw, WeightSignal,
@@ -55,8 +62,11 @@ pub use integral_surface::IntegralSurface;
 pub use linear_surface::LinearSurface;
 pub use lqr::{LinearFeedforward, LqrController};
 pub use pid::{AntiWindup, PidController};
+pub use quasi_continuous::{QuasiContinuous, QuasiContinuousController};
 pub use reaching::{Exponential, PowerRate, ReachingLaw, Saturation, Sign, Tanh};
 pub use regressor::{FnRegressor, Regressor, SquaredStates};
+pub use second_order::{SecondOrderController, SecondOrderLaw};
 pub use smc::{SmcController, SmcTerms};
 pub use super_twisting::{SuperTwistingController, SuperTwistingGains, signed_sqrt};
 pub use terminal_surface::NonsingularTerminalSurface;
+pub use twisting::{Twisting, TwistingController};
