@@ -18,6 +18,10 @@
 //!   through the low-pass filter 1/(T s + 1);
 //! - [`NoObserver`]: d̂ ≡ 0, the "without observer" comparison of Figure 1.
 //!
+//! And, for output feedback from y = x1, implementations of
+//! [`dobc_core::StateEstimator`] (method §10.9): [`LevantDifferentiator`]
+//! (Levant 2003, orders up to 5) and [`HighGainObserver`] (Khalil).
+//!
 //! Only the NDO (and the exosystem observer with m = 1, which is one) has
 //! first-order error dynamics and so gives
 //! [`dobc_core::Estimate::error_gain`]; with the others eq. (14) runs
@@ -40,7 +44,9 @@ mod eso;
 mod exosystem;
 mod exosystem_observer;
 mod gain;
+mod high_gain;
 mod last_state_channel;
+mod levant;
 mod ndo;
 mod none;
 pub mod pole_placement;
@@ -51,6 +57,8 @@ pub use eso::ExtendedStateObserver;
 pub use exosystem::Exosystem;
 pub use exosystem_observer::ExosystemObserver;
 pub use gain::{FnGain, LinearGain, ObserverGain};
+pub use high_gain::HighGainObserver;
+pub use levant::{LEVANT_GAINS, LEVANT_MAX_ORDER, LevantDifferentiator};
 pub use ndo::Ndo;
 pub use none::NoObserver;
 pub use super_twisting::SuperTwistingObserver;

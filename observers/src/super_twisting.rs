@@ -47,7 +47,7 @@ pub struct SuperTwistingObserver<T> {
 
 /// sign(v) with sign(0) = 0.
 #[inline]
-fn sign<T: Scalar>(v: T) -> T {
+pub(crate) fn sign<T: Scalar>(v: T) -> T {
     if v > T::zero() {
         T::one()
     } else if v < T::zero() {
