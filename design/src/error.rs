@@ -83,6 +83,9 @@ pub enum LqrError {
         /// Im μ.
         im: f64,
     },
+    /// The plant could not be rebuilt on dual numbers for [`crate::linearise`].
+    #[error(transparent)]
+    Parameter(#[from] dobc_core::ParameterError),
     /// A factorisation failed, or the solution found does not stabilise.
     #[error("numerical failure: {reason}")]
     Numerical {

@@ -12,7 +12,9 @@
 //! - [`uncontrollable_modes`]: the Popov–Belevitch–Hautus test behind the
 //!   refusal of an (A, B) that is not stabilisable;
 //! - [`solve_lyapunov`]: AᵀX + XA = −C, the step of the Newton–Kleinman
-//!   refinement.
+//!   refinement;
+//! - [`linearise`]: (A, b) of a nominal plant at an operating point, exact
+//!   through dual numbers.
 //!
 //! ```
 //! use dobc_core::nalgebra::{Matrix2, Vector2};
@@ -26,12 +28,14 @@
 mod care;
 mod checks;
 mod error;
+mod linearise;
 mod lqr;
 mod lyapunov;
 mod pbh;
 
 pub use care::{CareSolution, solve_care};
 pub use error::LqrError;
+pub use linearise::{Linearisation, linearise};
 pub use lqr::{LqrDesign, lqr};
 pub use lyapunov::solve_lyapunov;
 pub use pbh::{UncontrollableMode, uncontrollable_modes};
