@@ -227,8 +227,15 @@ fn bad_parameters_are_named() {
             .name,
         "alpha"
     );
-    // The binomial gains: (s + 1)² = s² + 2s + 1; in f32 every bound again.
+    // The provided sampled update is forward Euler.
     let hgo = HighGainObserver::<_, f64, 2>::binomial(DoubleIntegrator, 0.1).unwrap();
+    let z = Vector2::new(0.2, -0.4);
+    let input = EstimatorInput { t: 0.0, y: 0.3, u: 1.5 };
+    let rate = hgo.rate(&input, &z).unwrap();
+    assert_eq!(hgo.sampled_update(&input, &z, 1e-3).unwrap(), z + rate * 1e-3);
+    // ẋ̂ = (x̂2 + 20(y − x̂1), u + 100(y − x̂1)) at ε = 0.1.
+    assert!((rate - Vector2::new(-0.4 + 20.0 * 0.1, 1.5 + 100.0 * 0.1)).amax() < 1e-13);
+    // The binomial gains: (s + 1)² = s² + 2s + 1; in f32 every bound again.
     assert_eq!(*hgo.alpha(), Vector2::new(2.0, 1.0));
     assert_eq!(hgo.to_scalar::<f32>().unwrap().epsilon(), 0.1_f32);
     assert_eq!(
