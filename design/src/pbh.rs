@@ -36,8 +36,10 @@ pub fn uncontrollable_modes(a: MatRef<'_, f64>, b: MatRef<'_, f64>) -> Result<Ve
     })?;
     let mut modes = Vec::new();
     for lambda in eigenvalues {
-        // One of each conjugate pair: the other has the same rank.
-        if lambda.im < 0.0 {
+        // One of each conjugate pair: the other has the same rank. A real
+        // eigenvalue whose computed imaginary part is a rounding below 0 is
+        // kept.
+        if lambda.im < -1e-12 * scale {
             continue;
         }
         let real = Mat::<f64>::from_fn(2 * n, 2 * (n + m), |i, j| {

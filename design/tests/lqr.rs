@@ -78,6 +78,13 @@ fn an_uncontrollable_unstable_mode_is_refused_naming_its_eigenvalue() {
         other => panic!("expected NotStabilisable, got {other}"),
     }
     assert!(format!("{err}").contains("eigenvalue 1"), "{err}");
+    // An unstable oscillation u cannot reach: λ = 0.5 ± 2i, named with Im > 0.
+    let a3 = Matrix3::new(0.5, 2.0, 0.0, -2.0, 0.5, 0.0, 0.0, 0.0, -1.0);
+    let err = lqr(&a3, &Vector3::new(0.0, 0.0, 1.0), &Matrix3::identity(), 1.0).unwrap_err();
+    assert!(
+        matches!(err, LqrError::NotStabilisable { re, im, .. } if (re - 0.5).abs() < 1e-12 && (im - 2.0).abs() < 1e-12),
+        "{err}"
+    );
     // The double integrator driven in its first state only: λ = 0 (double).
     let err = lqr(&double_integrator(), &Vector2::new(1.0, 0.0), &Matrix2::identity(), 1.0).unwrap_err();
     assert!(
