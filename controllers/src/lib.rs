@@ -12,6 +12,14 @@
 //!   eq. 26; [`ErrorBoundLaw`], eq. 27) and an optional [`BoundEstimator`]
 //!   for Δu ([`InputBoundEstimator`] with [`InputBoundLaw`], eq. 28, or
 //!   [`NoBoundEstimator`]).
+//! - The baselines: [`LqrController`] (u = u* − Kᵀ(x − x_d) with the
+//!   linear model's feedforward; K from `dobc_design::lqr`, method §10.6)
+//!   and [`PidController`] (with back-calculation anti-windup, method
+//!   §10.7).
+//! - Second-order sliding modes on σ = x1 − x_d1 of a second-order plant:
+//!   [`SecondOrderController`] with the [`SecondOrderLaw`] [`Twisting`]
+//!   (Levant 1993; [`TwistingController`]) or [`QuasiContinuous`] (Levant
+//!   2005; [`QuasiContinuousController`]), method §10.8.
 //!
 //! And the parts they are built from:
 //!
@@ -36,11 +44,16 @@ mod multi_input_gains;
 mod multi_input_smc;
 mod multi_input_super_twisting;
 mod multi_input_surface;
+mod lqr;
+mod pid;
+mod quasi_continuous;
 mod reaching;
 mod regressor;
+mod second_order;
 mod smc;
 mod super_twisting;
 mod terminal_surface;
+mod twisting;
 
 pub use adaptive_laws::{
     ErrorBoundLaw, ErrorBoundSignal, InputBoundLaw, InputBoundSignal, Modification, WeightLaw, WeightSignal,
@@ -55,8 +68,13 @@ pub use multi_input_gains::MultiInputSmcGains;
 pub use multi_input_smc::MultiInputSmc;
 pub use multi_input_super_twisting::MultiInputSuperTwisting;
 pub use multi_input_surface::{MultiInputSurface, MultiInputSurfaceTerms};
+pub use lqr::{LinearFeedforward, LqrController};
+pub use pid::{AntiWindup, PidController};
+pub use quasi_continuous::{QuasiContinuous, QuasiContinuousController};
 pub use reaching::{Exponential, PowerRate, ReachingLaw, Saturation, Sign, Tanh};
 pub use regressor::{FnRegressor, Regressor, SquaredStates};
+pub use second_order::{SecondOrderController, SecondOrderLaw};
 pub use smc::{SmcController, SmcTerms};
 pub use super_twisting::{SuperTwistingController, SuperTwistingGains, signed_sqrt};
 pub use terminal_surface::NonsingularTerminalSurface;
+pub use twisting::{Twisting, TwistingController};
