@@ -103,8 +103,8 @@ pub mod prelude {
     };
     pub use dobc_io::{CsvSink, RowSink};
     pub use dobc_observers::{
-        ExosystemObserver, ExtendedStateObserver, FnGain, LinearGain, Ndo, NoObserver, SuperTwistingObserver,
-        UncertaintyDisturbanceEstimator, VectorNdo,
+        ChannelEso, ExosystemObserver, ExtendedStateObserver, FnGain, LinearGain, Ndo, NoObserver,
+        SuperTwistingObserver, UncertaintyDisturbanceEstimator, VectorNdo,
     };
     pub use dobc_plants::{
         ConstantDisturbance, ConstantVectorDisturbance, FnDisturbance, FnVectorDisturbance, Gyro, InvertedPendulum,
