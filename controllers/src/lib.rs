@@ -24,8 +24,10 @@
 //! And the parts they are built from:
 //!
 //! - sliding surfaces ([`dobc_core::SlidingSurface`]): the linear surface of
-//!   eq. (2) ([`LinearSurface`]), the [`IntegralSurface`] and the
-//!   [`NonsingularTerminalSurface`];
+//!   eq. (2) ([`LinearSurface`]), the [`IntegralSurface`], the
+//!   [`NonsingularTerminalSurface`], and the [`FixedTimeSurface`]
+//!   (Polyakov 2012) and [`PredefinedTimeSurface`] (Sánchez-Torres et al.
+//!   2018) with their settling-time bounds (method §10.2);
 //! - switching and reaching laws ([`dobc_core::SwitchingLaw`]): [`Sign`],
 //!   [`Saturation`] (eq. 40), [`Tanh`], [`PowerRate`], [`Exponential`], and
 //!   [`ReachingLaw`], the run-time choice among them.
@@ -37,11 +39,14 @@ extern crate alloc;
 mod adaptive_laws;
 mod adaptive_smc;
 mod bound_estimator;
+mod fixed_time_surface;
 mod gains;
+mod graph_surface;
 mod integral_surface;
 mod linear_surface;
 mod lqr;
 mod pid;
+mod predefined_time_surface;
 mod quasi_continuous;
 mod reaching;
 mod regressor;
@@ -57,11 +62,13 @@ pub use adaptive_laws::{
 };
 pub use adaptive_smc::AdaptiveSmcController;
 pub use bound_estimator::{BoundEstimator, BoundTerm, InputBoundEstimator, NoBoundEstimator};
+pub use fixed_time_surface::FixedTimeSurface;
 pub use gains::SmcGains;
 pub use integral_surface::IntegralSurface;
 pub use linear_surface::LinearSurface;
 pub use lqr::{LinearFeedforward, LqrController};
 pub use pid::{AntiWindup, PidController};
+pub use predefined_time_surface::PredefinedTimeSurface;
 pub use quasi_continuous::{QuasiContinuous, QuasiContinuousController};
 pub use reaching::{Exponential, PowerRate, ReachingLaw, Saturation, Sign, Tanh};
 pub use regressor::{FnRegressor, Regressor, SquaredStates};

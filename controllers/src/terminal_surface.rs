@@ -110,7 +110,7 @@ impl<T: Scalar> NonsingularTerminalSurface<T> {
 
 /// sign(v)|v|^r (the real odd root-power e^{p/q}), 0 at 0.
 #[inline]
-fn signed_power<T: Scalar>(v: T, r: T) -> T {
+pub(crate) fn signed_power<T: Scalar>(v: T, r: T) -> T {
     if v == T::zero() {
         T::zero()
     } else if v > T::zero() {

@@ -6,8 +6,8 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
 
 use dobc_controllers::{
-    IntegralSurface, LinearSurface, NonsingularTerminalSurface, Saturation, Sign, SmcController, SmcGains,
-    SuperTwistingController, SuperTwistingGains,
+    FixedTimeSurface, IntegralSurface, LinearSurface, NonsingularTerminalSurface, PredefinedTimeSurface, Saturation,
+    Sign, SmcController, SmcGains, SuperTwistingController, SuperTwistingGains,
 };
 use dobc_core::nalgebra::Vector2;
 use dobc_core::{
@@ -64,12 +64,13 @@ fn ntsm() -> NonsingularTerminalSurface<f64> {
     NonsingularTerminalSurface::new(2.0, 5, 3).unwrap()
 }
 
-/// Reaching time t_r (first sign change of s), e1 there, and the first time
-/// after t_r at which |e1| ≤ `tol` and stays there.
-fn on_surface_times(rows: &[Row], tol: f64) -> (f64, f64, f64) {
+/// Reaching time t_r (first sign change of s, or first |s| ≤ `s_band`), e1
+/// there, and the first time after t_r at which |e1| ≤ `tol` and stays
+/// there.
+fn on_surface_times(rows: &[Row], s_band: f64, tol: f64) -> (f64, f64, f64) {
     let k = rows
         .windows(2)
-        .position(|w| w[0].sigma * w[1].sigma <= 0.0)
+        .position(|w| w[0].sigma * w[1].sigma <= 0.0 || w[1].sigma.abs() <= s_band)
         .expect("s never reached 0");
     let reach = rows[k + 1];
     let last_out = rows
@@ -102,7 +103,7 @@ fn ntsm_converges_on_the_surface_within_the_finite_time_bound_across_step_sizes(
             ("none", run(&without, Vector2::new(0.2, 0.1), 0.0, 15.0, h)),
         ] {
             let tol = 1e-4;
-            let (t_r, e1_r, t_c) = on_surface_times(&rows, tol);
+            let (t_r, e1_r, t_c) = on_surface_times(&rows, 0.0, tol);
             let bound = surface.time_on_surface(e1_r);
             let measured = t_c - t_r;
             println!(
@@ -122,6 +123,95 @@ fn ntsm_converges_on_the_surface_within_the_finite_time_bound_across_step_sizes(
             );
         }
     }
+}
+
+/// Eq. (14) with sign switching (η = 2) and the NDO on `surface`, pendulum
+/// with d = 0.2 sin(x1 x2), from each x(0) of `starts`: (e1(t_r), the
+/// measured time from t_r to |e1| ≤ `tol` for good), h = 1e-3.
+fn times_on_surface<S>(surface: S, starts: &[Vector2<f64>], tol: f64) -> Vec<(f64, f64)>
+where
+    S: dobc_core::SlidingSurface<f64, 2, State = ()> + Copy,
+{
+    let truth = Truth::new(InvertedPendulum::<f64>::paper(), SineOfStateProduct::new(0.2).unwrap());
+    let lp = ClosedLoop::new(
+        truth,
+        ndo(),
+        SmcController::new(surface, Sign, SmcGains::new(2.0).unwrap()),
+        ConstantReference::origin(),
+    );
+    starts
+        .iter()
+        .map(|&x0| {
+            let rows = run(&lp, x0, 0.0, 8.0, 1e-3);
+            // Reached: s changes sign or enters the O(ηh) band |s| ≤ 2ηh
+            // (RK4 on the discontinuous sign law can slide on one side of
+            // s = 0, inside that band).
+            let (t_r, e1_r, t_c) = on_surface_times(&rows, 4e-3, tol);
+            (e1_r, t_c - t_r)
+        })
+        .collect()
+}
+
+/// From x(0) = (0.1, 0), (0.4, 0), (1, 0) and from e1 = 1.2 on s = 0 (below
+/// π/2, where the pendulum's b vanishes; `s_at_rest` is s at (1.2, 0)): the
+/// time from reaching to |e1| ≤ 1e-4 is below `bound` and within 5 steps of
+/// the exact time `exact(e1(t_r)) − exact(1e-4)` (s in its O(ηh) band, the
+/// NDO's d̃ moving it). Returns the time from the start on the surface.
+fn settles_within<S>(name: &str, surface: S, s_at_rest: f64, bound: f64, exact: impl Fn(f64) -> f64) -> f64
+where
+    S: dobc_core::SlidingSurface<f64, 2, State = ()> + Copy,
+{
+    let tol = 1e-4;
+    let starts = [
+        Vector2::new(0.1, 0.0),
+        Vector2::new(0.4, 0.0),
+        Vector2::new(1.0, 0.0),
+        Vector2::new(1.2, -s_at_rest),
+    ];
+    let times = times_on_surface(surface, &starts, tol);
+    for &(e1_r, measured) in &times {
+        let expect = exact(e1_r) - exact(tol);
+        println!(
+            "{name}: e1(t_r) = {e1_r:.4e}, to |e1| <= {tol} in {measured:.4} s, exact {expect:.4} s, bound {bound} s"
+        );
+        assert!(
+            measured > 0.0 && measured <= bound,
+            "{name}: {measured} > bound {bound}"
+        );
+        assert!(
+            (measured - expect).abs() <= 5e-3,
+            "{name}: {measured} vs exact {expect}"
+        );
+    }
+    times[3].1
+}
+
+#[test]
+fn fixed_time_surface_settles_within_polyakovs_bound_from_every_start() {
+    let surface = FixedTimeSurface::new(1.0, 1.0, 0.5, 1.5).unwrap();
+    let bound = surface.settling_time_bound();
+    // 1/(α(1 − p)) + 1/(β(q − 1)) = 2 + 2.
+    assert_eq!(bound, 4.0);
+    let s_at_rest = surface.s(&Vector2::new(1.2, 0.0));
+    let measured = settles_within("fixed time", surface, s_at_rest, bound, |e1| {
+        surface.time_on_surface(e1)
+    });
+    // Tightness: from e1 = 1.2 on the surface the exact time is
+    // 2 atan(√1.2) = 1.661 s, the bound 4 s within a factor 2.41 of it (and
+    // 4/π = 1.27 of the supremum π, unit-tested with the closed form).
+    assert!(measured >= bound / 2.5, "{measured} far below the bound {bound}");
+}
+
+#[test]
+fn predefined_time_surface_settles_before_t_c_and_approaches_it() {
+    let surface = PredefinedTimeSurface::new(1.5, 0.5).unwrap();
+    let s_at_rest = surface.s(&Vector2::new(1.2, 0.0));
+    let measured = settles_within("predefined time", surface, s_at_rest, 1.5, |e1| {
+        surface.time_on_surface(e1)
+    });
+    // Tightness: from e1 = 1.2 on the surface the exact time is
+    // 1.5(1 − e^{−√1.2}) = 0.9978 s; T_c within a factor 1.51 of it.
+    assert!(measured >= 1.5 / 1.55, "{measured} far below T_c");
 }
 
 #[test]

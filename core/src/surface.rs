@@ -42,7 +42,8 @@ pub struct SlidingDynamics<T, S> {
 /// action), integrated with the loop like every other state.
 ///
 /// Implementations, in `dobc-controllers`: the linear surface of eq. (2)
-/// (`LinearSurface`), the integral and the nonsingular terminal surfaces.
+/// (`LinearSurface`), the integral, the nonsingular terminal, the
+/// fixed-time and the predefined-time surfaces.
 /// The consumers are the controllers of eqs. (14) and (25), generic over
 /// this trait.
 pub trait SlidingSurface<T: Scalar, const N: usize> {
