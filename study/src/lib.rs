@@ -29,6 +29,7 @@ mod tee;
 pub mod trace;
 
 pub use draw::{render, render_panels};
+pub use metrics::control::{ControlMetrics, ControlMetricsSink};
 pub use metrics::{EstimateTarget, Metrics, MetricsSink};
 pub use number::num;
 pub use outcome::Outcome;

@@ -31,8 +31,30 @@
 //!   observer, for $\tilde d(0) = 0$, or when it never gets there.
 //! * **∫|d̃| dt** (trapezoidal), **max |σ| for t ≥ 10 s**, and the range of
 //!   u over the rows with $t \ge 5$ s.
+//!
+//! ## Available in the library
+//!
+//! [`control::ControlMetricsSink`] computes four more, not yet in the
+//! outputs of `dobc compare`, `sweep` or `reproduce`:
+//!
+//! * **overshoot** (of $x_1$ for a step reference): with the step
+//!   $\Delta = x_{1d}(t_0) - x_1(t_0)$,
+//!   $$\mathrm{OS} = \max_k \max\big(0,\ \operatorname{sign}(\Delta)\,(x_1(t_k) - x_{1d}(t_k))\big) / \lvert\Delta\rvert,$$
+//!   a fraction (0.1 = 10 %); undefined (`None`) for $\Delta = 0$. For
+//!   $\ddot y + 2\zeta\omega\dot y + \omega^2 y = \omega^2 r$ from rest it is
+//!   $e^{-\zeta\pi/\sqrt{1-\zeta^2}}$ (checked to 1e-7).
+//! * **control energy** $\int_{t_0}^{t_K} u^2\,dt$, trapezoidal over the
+//!   rows like IAE and ISE.
+//! * **steady-state error**: the mean of $\lvert e(t_k)\rvert$ over the rows
+//!   with $t_k \ge t_{\mathrm{end}} - f\,(t_{\mathrm{end}} - t_0)$, for the
+//!   run's stated end time $t_{\mathrm{end}}$ and a stated fraction
+//!   $f \in (0, 1]$ (undefined without such a row).
+//! * **chattering index per second** $\mathrm{TV}(u)/T$, with TV(u) as
+//!   above and $T = t_K - t_0$ (undefined for a single row).
 
 use dobc_io::RowSink;
+
+pub mod control;
 use serde::Serialize;
 
 /// Start of the "after the transient" window for the d̃ and d statistics (s).
