@@ -19,7 +19,9 @@
 //! - Second-order sliding modes on σ = x1 − x_d1 of a second-order plant:
 //!   [`SecondOrderController`] with the [`SecondOrderLaw`] [`Twisting`]
 //!   (Levant 1993; [`TwistingController`]) or [`QuasiContinuous`] (Levant
-//!   2005; [`QuasiContinuousController`]), method §10.8.
+//!   2005; [`QuasiContinuousController`]), method §10.8, and Gao's discrete
+//!   reaching law [`GaoReaching`] ([`GaoController`]) for the sampled-data
+//!   loop, method §11.7.
 //!
 //! And the parts they are built from:
 //!
@@ -41,6 +43,7 @@ mod adaptive_smc;
 mod bound_estimator;
 mod fixed_time_surface;
 mod gains;
+mod gao_reaching;
 mod graph_surface;
 mod integral_surface;
 mod linear_surface;
@@ -64,6 +67,7 @@ pub use adaptive_smc::AdaptiveSmcController;
 pub use bound_estimator::{BoundEstimator, BoundTerm, InputBoundEstimator, NoBoundEstimator};
 pub use fixed_time_surface::FixedTimeSurface;
 pub use gains::SmcGains;
+pub use gao_reaching::{GaoController, GaoReaching};
 pub use integral_surface::IntegralSurface;
 pub use linear_surface::LinearSurface;
 pub use lqr::{LinearFeedforward, LqrController};

@@ -10,7 +10,7 @@ use dobc_core::{
 };
 
 /// A 2-sliding law: the virtual control v(σ, σ̇) of σ̈ = v + g d̃
-/// ([`crate::Twisting`], [`crate::QuasiContinuous`]).
+/// ([`crate::Twisting`], [`crate::QuasiContinuous`], [`crate::GaoReaching`]).
 pub trait SecondOrderLaw<T: Scalar> {
     /// v at (σ, σ̇).
     fn v(&self, sigma: T, sigma_dot: T) -> T;
