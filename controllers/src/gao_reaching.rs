@@ -23,7 +23,8 @@ use dobc_core::{ParameterError, Scalar, SwitchingLaw, ToScalar, cast, lit, requi
 /// v = −(q s + ε sign s + c σ̇) / (1 + cT/2)
 /// ```
 ///
-/// exact for the double integrator with d̃ = 0. The sequence then enters
+/// exact for the double integrator with d̃ = 0 and a reference of constant
+/// ẍ_{1d} (constant references included). The sequence then enters
 /// |s| ≤ εT and settles on the 2-cycle ±εT/(2 − qT)
 /// ([`GaoReaching::band`]), attracting with the factor (1 − qT)² per two
 /// samples. The law assumes the loop's sample period is `period`.
