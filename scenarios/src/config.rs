@@ -815,7 +815,7 @@ mod tests {
         let cases: [(&str, &str, Vec<&str>); 2] = [
             (
                 "kind = \"smc\"",
-                "kind = \"pid\"",
+                "kind = \"pidd\"",
                 CONTROLLER_KINDS.iter().map(|k| k.name).collect(),
             ),
             (

@@ -173,6 +173,15 @@ enum BuiltPlant<T: Scalar> {
     Arm(SingleLinkArm<T>),
 }
 
+/// The spec's plant when it is one of the paper's 2-state plants
+/// (`None` for another), its parameters checked (an error under `plant`).
+pub(crate) fn paper_plant<T: Scalar>(spec: &ScenarioSpec) -> Result<Option<SpecPlant<T>>, ScenarioError> {
+    Ok(match plant::<T>(spec)? {
+        BuiltPlant::Paper(p) => Some(p),
+        BuiltPlant::Arm(_) => None,
+    })
+}
+
 /// The spec's plant, its parameters checked (an error under `plant`).
 fn plant<T: Scalar>(spec: &ScenarioSpec) -> Result<BuiltPlant<T>, ScenarioError> {
     let plant_error = |e| ScenarioError::parameter("plant", e);
@@ -346,7 +355,8 @@ impl<T: Scalar, V: PaperVisitor<T>> Parts<'_, T, V, N> {
         let truth = self.truth(plant, SpecModelError::<T>::new(&self.spec.truth.model_error)?)?;
         let observer = observers::spec_observer::<T, N>(&self.spec.observer)?;
         let reference = SpecReference::<T>::new(&self.spec.reference)?;
-        let controller = controllers::spec_controller::<T>(&self.spec.controller)?;
+        // SpecPlant is Copy: `truth` holds its own.
+        let controller = controllers::spec_controller::<T>(&self.spec.controller, &plant)?;
         // The NDO keeps its own loop type: through `SpecObserver` its
         // dispatch costs the data-driven path 271 instructions per RK4 step
         // (docs/performance.md); eight loops per scalar instead of four.

@@ -14,9 +14,10 @@
 //!
 //! The controllers come in four enums by the size of their state, so
 //! that a loop moves only its own kind's state: [`SpecController`] (no
-//! state: open loop, eq. 14 on the linear and the terminal surface),
+//! state: open loop, eq. 14 on the linear, the terminal and the fixed-time
+//! surface, LQR, twisting, quasi-continuous),
 //! [`SpecStatefulController`] (one component: eq. 14 on the integral
-//! surface, super-twisting), [`SpecAdaptive10`] (eq. 25 with 10 nodes: 21
+//! surface, super-twisting, PID), [`SpecAdaptive10`] (eq. 25 with 10 nodes: 21
 //! or 23 components) and [`SpecAdaptive25`] (25 nodes: 51 or 53). One enum
 //! of all of them would carry the largest state through every integrator
 //! stage of every run: measured with callgrind on `pendulum-spec` of the
@@ -29,8 +30,9 @@
 //! with them apart (docs/performance.md).
 
 use dobc_controllers::{
-    AdaptiveSmcController, ErrorBoundLaw, InputBoundEstimator, InputBoundLaw, IntegralSurface, LinearSurface,
-    NoBoundEstimator, NonsingularTerminalSurface, ReachingLaw, SmcController, SquaredStates, SuperTwistingController,
+    AdaptiveSmcController, ErrorBoundLaw, FixedTimeSurface, InputBoundEstimator, InputBoundLaw, IntegralSurface,
+    LinearSurface, LqrController, NoBoundEstimator, NonsingularTerminalSurface, PidController,
+    QuasiContinuousController, ReachingLaw, SmcController, SquaredStates, SuperTwistingController, TwistingController,
     WeightLaw,
 };
 use dobc_core::nalgebra::{SMatrix, SVector, Vector1};
@@ -275,7 +277,8 @@ dispatched_state! {
     SpecControllerState {
         /// A static law (open loop, eq. 14 on the linear or terminal surface).
         Static(()),
-        /// The integral surface's ∫σ.
+        /// The integral surface's ∫σ, or the PID's integral term I (one
+        /// state type, one variant).
         Integral(Vector1<T>),
         /// The super-twisting integrator (and the linear surface's `()`).
         SuperTwisting((Vector1<T>, ())),
@@ -334,6 +337,14 @@ dispatched_controller! {
         Smc(SmcController<LinearSurface<T, N>, ReachingLaw<T>, T>),
         /// Eq. (14) on the nonsingular terminal surface.
         Ntsm(SmcController<NonsingularTerminalSurface<T>, ReachingLaw<T>, T>),
+        /// The LQR baseline (method §10.6).
+        Lqr(LqrController<T, N>),
+        /// The twisting controller (method §10.8).
+        Twisting(TwistingController<T>),
+        /// Quasi-continuous 2-sliding control (method §10.8).
+        QcSmc(QuasiContinuousController<T>),
+        /// Eq. (14) on the fixed-time surface (method §10.2).
+        FixedTime(SmcController<FixedTimeSurface<T>, ReachingLaw<T>, T>),
     }
     state SpecStaticState
 }
@@ -348,6 +359,8 @@ dispatched_controller! {
         Ism(SmcController<IntegralSurface<T, N>, ReachingLaw<T>, T>),
         /// The super-twisting controller on the linear surface.
         Sta(SuperTwistingController<LinearSurface<T, N>, T>),
+        /// The PID baseline (method §10.7).
+        Pid(PidController<T>),
     }
     state SpecControllerState
 }
@@ -425,10 +438,11 @@ dispatched_controller! {
 /// closed loop per variant.
 #[derive(Debug, Clone)]
 pub enum BuiltController<T: Scalar> {
-    /// No state: open loop, eq. (14) on the linear or terminal surface.
+    /// No state: open loop, eq. (14) on the linear, terminal or fixed-time
+    /// surface, LQR, twisting, quasi-continuous.
     Static(SpecController<T>),
     /// One state component: eq. (14) on the integral surface,
-    /// super-twisting.
+    /// super-twisting, PID.
     Stateful(SpecStatefulController<T>),
     /// Eq. (25), 10 nodes.
     Adaptive10(SpecAdaptive10<T>),

@@ -8,7 +8,7 @@
 //! calls the typed plant: the numbers are the typed plant's, bit for bit.
 
 use dobc_core::nalgebra::SVector;
-use dobc_core::{CompanionTerms, Plant, Scalar};
+use dobc_core::{CompanionTerms, ParameterError, Plant, Scalar, ToScalar};
 use dobc_plants::{Gyro, InvertedPendulum};
 
 use crate::build::N;
@@ -31,5 +31,17 @@ impl<T: Scalar> Plant<T, N> for SpecPlant<T> {
             SpecPlant::Pendulum(p) => p.terms(x),
             SpecPlant::Gyro(p) => p.terms(x),
         }
+    }
+}
+
+/// Each arm's own conversion (the LQR design linearises the plant on dual
+/// numbers through it, method §10.6).
+impl<T: Scalar> ToScalar for SpecPlant<T> {
+    type With<U: Scalar> = SpecPlant<U>;
+    fn to_scalar<U: Scalar>(&self) -> Result<SpecPlant<U>, ParameterError> {
+        Ok(match self {
+            SpecPlant::Pendulum(p) => SpecPlant::Pendulum(p.to_scalar()?),
+            SpecPlant::Gyro(p) => SpecPlant::Gyro(p.to_scalar()?),
+        })
     }
 }

@@ -42,18 +42,26 @@
 //!   `spec_controller.rs` (and in [`SpecChainController`] when it is defined
 //!   for every state size): the run-time dispatch, one enum per size of the
 //!   controller's state;
-//! - for a kind built on eq. (14), its arm in `smc::Eq14::of`.
+//! - for a kind built on eq. (14), its arm in `smc::Eq14::of`;
+//! - a kind whose builder needs the plant (the LQR's gain is designed on
+//!   its linearisation) gets it as [`spec_controller`]'s `plant`.
 //!
 
 mod adaptive;
 mod design;
+mod fixed_time;
 mod ism;
+mod lqr;
 mod ntsm;
 mod open_loop;
+mod pid;
+mod qc_smc;
 mod smc;
 mod sta;
+mod twisting;
 
 use crate::spec_controller::{BuiltController, SpecChainController, SpecController, SpecStatefulController};
+use crate::spec_plant::SpecPlant;
 use crate::{ControllerSpec, ObserverDesign, ScenarioError, ScenarioSpec};
 use dobc_core::Scalar;
 
@@ -109,6 +117,11 @@ pub const CONTROLLER_KINDS: &[ControllerKind] = &[
     ntsm::KIND,
     ism::KIND,
     adaptive::KIND,
+    twisting::KIND,
+    qc_smc::KIND,
+    fixed_time::KIND,
+    pid::KIND,
+    lqr::KIND,
 ];
 
 /// The entry named `name`, if any.
@@ -124,8 +137,12 @@ const KAPPA: (&str, &str) = ("kappa", "observer-error gain kappa >= 1/4 (Theorem
 const MIN_GAIN: (&str, &str) = ("min_gain", "|c . g1(x)| below this is lost control authority");
 
 /// The run-time dispatched controller of `spec` for the paper's 2-state
-/// plants (one arm per kind).
-pub(crate) fn spec_controller<T: Scalar>(spec: &ControllerSpec) -> Result<BuiltController<T>, ScenarioError> {
+/// plant `plant` (one arm per kind; the LQR's gain is designed on the
+/// plant's linearisation).
+pub(crate) fn spec_controller<T: Scalar>(
+    spec: &ControllerSpec,
+    plant: &SpecPlant<T>,
+) -> Result<BuiltController<T>, ScenarioError> {
     Ok(match spec {
         ControllerSpec::OpenLoop => BuiltController::Static(SpecController::OpenLoop(open_loop::build())),
         ControllerSpec::Smc { .. } => BuiltController::Static(SpecController::Smc(smc::build(spec)?)),
@@ -133,6 +150,13 @@ pub(crate) fn spec_controller<T: Scalar>(spec: &ControllerSpec) -> Result<BuiltC
         ControllerSpec::Ism { .. } => BuiltController::Stateful(SpecStatefulController::Ism(ism::build(spec)?)),
         ControllerSpec::Sta { .. } => BuiltController::Stateful(SpecStatefulController::Sta(sta::build(spec)?)),
         ControllerSpec::Adaptive { .. } => return adaptive::build(spec),
+        ControllerSpec::Pid { .. } => BuiltController::Stateful(SpecStatefulController::Pid(pid::build(spec)?)),
+        ControllerSpec::Lqr { .. } => BuiltController::Static(SpecController::Lqr(lqr::build(spec, plant)?)),
+        ControllerSpec::Twisting { .. } => BuiltController::Static(SpecController::Twisting(twisting::build(spec)?)),
+        ControllerSpec::QcSmc { .. } => BuiltController::Static(SpecController::QcSmc(qc_smc::build(spec)?)),
+        ControllerSpec::FixedTime { .. } => {
+            BuiltController::Static(SpecController::FixedTime(fixed_time::build(spec)?))
+        }
     })
 }
 
@@ -161,7 +185,29 @@ pub(crate) fn chain_controller<T: Scalar, const M: usize>(
                  only, and the {plant} plant has {M} states (compose AdaptiveSmcController in Rust for it)"
             ));
         }
+        ControllerSpec::Twisting { .. } | ControllerSpec::QcSmc { .. } | ControllerSpec::FixedTime { .. } => {
+            return refuse(format!(
+                "\"{}\": a second-order sliding design (on sigma = x1 - x_d1 or e2 + phi(e1)), and the {plant} \
+                 plant has {M} states (use \"smc\", \"ism\" or \"sta\")",
+                kind_name(spec)
+            ));
+        }
+        ControllerSpec::Pid { .. } | ControllerSpec::Lqr { .. } => {
+            return refuse(format!(
+                "\"{}\": the scenario runner compiles the baselines for the 2-state plants (pendulum, gyro) only, \
+                 and the {plant} plant has {M} states (compose PidController or LqrController in Rust for it)",
+                kind_name(spec)
+            ));
+        }
     })
+}
+
+/// The `kind` of `spec` in the scenario file (its serde tag).
+fn kind_name(spec: &ControllerSpec) -> String {
+    toml::Value::try_from(spec)
+        .ok()
+        .and_then(|t| t.get("kind").and_then(|k| k.as_str()).map(String::from))
+        .unwrap_or_default()
 }
 
 /// A constructor's error, under `controller.`.

@@ -1,8 +1,7 @@
 //! `kind = "ntsm"`: eq. (14) on the nonsingular terminal surface.
 
-use super::smc::Eq14;
-use super::{ControllerKind, ControllerVariant, ETA, KAPPA, MIN_GAIN, SmcDesign, err, other_kind, smc_gains};
-use crate::switching::switching;
+use super::smc::on_surface;
+use super::{ControllerKind, ControllerVariant, ETA, KAPPA, MIN_GAIN, SmcDesign, err, other_kind};
 use crate::{ControllerSpec, ObserverDesign, ScenarioError, ScenarioSpec, SwitchingSpec};
 use dobc_controllers::{NonsingularTerminalSurface, ReachingLaw, SmcController};
 use dobc_core::{Scalar, lit};
@@ -36,12 +35,7 @@ pub(super) fn build<T: Scalar>(
         return Err(other_kind("ntsm"));
     };
     let surface = NonsingularTerminalSurface::new(lit::<T>(*beta), *p, *q).map_err(err)?;
-    let p = Eq14::of(spec)?;
-    Ok(SmcController::new(
-        surface,
-        switching::<T>("controller.switching", p.switching)?,
-        smc_gains::<T>(p.eta, p.kappa, p.min_gain)?,
-    ))
+    on_surface(spec, surface)
 }
 
 /// `ntsm`: β = 2, p/q = 5/3, η sign s with the scenario's η, κ and

@@ -102,15 +102,42 @@ impl<'a> Eq14<'a> {
                 switching,
                 min_gain,
                 ..
+            }
+            | ControllerSpec::FixedTime {
+                eta,
+                kappa,
+                switching,
+                min_gain,
+                ..
             } => Ok(Self {
                 eta: *eta,
                 kappa: *kappa,
                 switching,
                 min_gain: *min_gain,
             }),
-            ControllerSpec::OpenLoop | ControllerSpec::Sta { .. } => Err(other_kind("eq. (14)")),
+            ControllerSpec::OpenLoop
+            | ControllerSpec::Sta { .. }
+            | ControllerSpec::Pid { .. }
+            | ControllerSpec::Lqr { .. }
+            | ControllerSpec::Twisting { .. }
+            | ControllerSpec::QcSmc { .. } => Err(other_kind("eq. (14)")),
         }
     }
+}
+
+/// Eq. (14) on `surface` with the spec's switching law, η, κ and
+/// authority threshold (the kinds on a surface of their own: `ntsm`,
+/// `fixed-time`).
+pub(crate) fn on_surface<T: Scalar, S>(
+    spec: &ControllerSpec,
+    surface: S,
+) -> Result<SmcController<S, ReachingLaw<T>, T>, ScenarioError> {
+    let p = Eq14::of(spec)?;
+    Ok(SmcController::new(
+        surface,
+        switching::<T>("controller.switching", p.switching)?,
+        gains::<T>(p.eta, p.kappa, p.min_gain)?,
+    ))
 }
 
 /// The gains of eq. (14), inside Theorem 1.
