@@ -103,7 +103,7 @@ fn an_unknown_observer_is_a_usage_error_naming_every_registered_kind() {
 
 #[test]
 fn an_unknown_controller_is_a_usage_error_naming_every_registered_design_rule() {
-    let (code, text) = compare(&["pendulum-tracking", "--controllers", "pid"]);
+    let (code, text) = compare(&["pendulum-tracking", "--controllers", "h-infinity"]);
     assert_eq!(code, 2, "{text}");
     let rules: Vec<&str> = dobc_scenarios::CONTROLLER_KINDS
         .iter()

@@ -5,10 +5,10 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests fail loudly by design
 
 mod common;
-use common::Rows;
+use common::assert_final_error_within;
 
 use dobc_scenarios::{
-    CONTROLLER_KINDS, ControllerSpec, ObserverDesign, ScenarioSpec, canonical, controller_kind, from_toml, run, to_toml,
+    CONTROLLER_KINDS, ControllerSpec, ObserverDesign, ScenarioSpec, canonical, controller_kind, from_toml, to_toml,
 };
 
 const KINDS: [&str; 5] = ["twisting", "qc-smc", "fixed-time", "pid", "lqr"];
@@ -159,15 +159,7 @@ const FINAL_ERROR_BOUNDS: [(&str, f64); 5] = [
 #[test]
 fn every_rule_tracks_pendulum_tracking_within_its_bound() {
     for (name, bound) in FINAL_ERROR_BOUNDS {
-        let spec = designed(name);
-        let mut rows = Rows::default();
-        let s = run(&spec, 1, &mut rows).unwrap_or_else(|e| panic!("{name}: {e}"));
-        assert_eq!(s.steps, 30_001, "{name}");
-        assert!(
-            s.final_error <= bound,
-            "{name}: final error {:e} > {bound:e}",
-            s.final_error
-        );
+        assert_final_error_within(name, &designed(name), bound);
     }
 }
 

@@ -46,15 +46,7 @@ fn every_variant_runs_to_the_end() {
     assert_eq!(VARIANT_NAMES.len(), VARIANT_FINAL_ERROR_BOUNDS.len());
     for (name, bound) in VARIANT_FINAL_ERROR_BOUNDS {
         assert!(VARIANT_NAMES.contains(&name), "{name}");
-        let spec = canonical(name).unwrap();
-        let mut rows = Rows::default();
-        let s = run(&spec, 1, &mut rows).unwrap_or_else(|e| panic!("{name}: {e}"));
-        assert_eq!(s.steps, 30_001, "{name}");
-        assert!(
-            s.final_error <= bound,
-            "{name}: final error {:e} > {bound:e}",
-            s.final_error
-        );
+        common::assert_final_error_within(name, &canonical(name).unwrap(), bound);
     }
 }
 
@@ -177,8 +169,9 @@ fn new_kinds_are_checked_with_key_and_line() {
         let short = ScenarioSpec { t_end: 1.0, ..spec };
         run(&short, 1, &mut Rows::default()).unwrap();
     }
-    let bad = text.replace("kind = \"smc\"", "kind = \"twisting\"");
+    // An unknown kind (`twisting` is one since issue 23).
+    let bad = text.replace("kind = \"smc\"", "kind = \"twirling\"");
     let err = from_toml(&bad).unwrap_err();
-    assert!(err.message.contains("twisting"), "{err}");
-    assert_eq!(err.line, Some(line_containing(&bad, "twisting")), "{err}");
+    assert!(err.message.contains("twirling"), "{err}");
+    assert_eq!(err.line, Some(line_containing(&bad, "twirling")), "{err}");
 }

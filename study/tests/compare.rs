@@ -158,9 +158,9 @@ fn unknown_and_unfitting_variants_are_errors() {
     let e = compare(&opts(&["harmonic"], "pendulum-sat")).unwrap_err();
     assert!(e.to_string().contains("no frequency"), "{e}");
     let e = compare(&CompareOptions {
-        controllers: vec!["pid".into()],
+        controllers: vec!["h-infinity".into()],
         ..opts(&["ndo"], "pendulum-sat")
     })
     .unwrap_err();
-    assert!(e.to_string().contains("unknown controller `pid`"), "{e}");
+    assert!(e.to_string().contains("unknown controller `h-infinity`"), "{e}");
 }

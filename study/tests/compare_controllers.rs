@@ -100,12 +100,12 @@ fn controllers_and_observers_make_a_grid() {
     let bad = compare(&CompareOptions {
         scenario: canonical("pendulum-tracking").unwrap(),
         observers: Vec::new(),
-        controllers: vec!["twisting".into()],
+        controllers: vec!["h-infinity".into()],
         out,
     })
     .unwrap_err();
     assert!(
-        bad.to_string().contains("twisting") && bad.to_string().contains("smc-sign"),
+        bad.to_string().contains("h-infinity") && bad.to_string().contains("smc-sign"),
         "{bad}"
     );
 }

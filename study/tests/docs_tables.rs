@@ -147,6 +147,17 @@ fn gyro_figures_of_the_observers_page_are_measured() {
 }
 
 #[test]
+fn families_table_is_measured() {
+    let r = run(
+        "pendulum-tracking",
+        &[],
+        &["smc-sat", "sta", "twisting", "qc-smc", "fixed-time", "pid", "lqr"],
+        "families",
+    );
+    assert_block("controllers.md", "families", &controllers_table(&r.rows));
+}
+
+#[test]
 fn controllers_page_table_is_measured() {
     let r = run(
         "pendulum-tracking",

@@ -1,5 +1,5 @@
 //! The controller registry: one entry per `[controller] kind` a scenario
-//! file can name (method §7, §10.2–10.4), each defined in its own file of
+//! file can name (method §7, §10.2–10.4, §10.6–10.8), each defined in its own file of
 //! this folder.
 //!
 //! An entry ([`ControllerKind`]) holds what the scenario layer and the
@@ -22,8 +22,9 @@
 //! **The surfaces are controller kinds.** The file format has no surface
 //! key of its own: the linear surface σ = cᵀe (eq. 2) is `smc` (eq. 14) and
 //! the base of `sta` and `adaptive`, the integral surface is `ism`, the
-//! nonsingular terminal surface is `ntsm`. So the surface registry is this
-//! one. The switching laws have theirs, [`crate::SWITCHING_KINDS`].
+//! nonsingular terminal surface is `ntsm`, the fixed-time surface is
+//! `fixed-time` (the second-order laws `twisting` and `qc-smc` act on
+//! σ = x1 − x_d1 itself). So the surface registry is this one. The switching laws have theirs, [`crate::SWITCHING_KINDS`].
 //!
 //! The typed builders are in the same files; [`spec_controller`] routes
 //! every kind to a run-time dispatched controller ([`BuiltController`]

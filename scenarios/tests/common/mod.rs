@@ -39,3 +39,17 @@ impl Rows {
         self.rows.iter().map(|r| r[i].unwrap()).collect()
     }
 }
+
+/// Runs `spec` (called `name` in messages) over its 30 s at h = 10⁻³ and
+/// checks that its final ‖x − x_d‖ is at most `bound`.
+#[allow(dead_code)] // each test binary uses its own subset
+pub fn assert_final_error_within(name: &str, spec: &dobc_scenarios::ScenarioSpec, bound: f64) {
+    let mut rows = Rows::default();
+    let s = dobc_scenarios::run(spec, 1, &mut rows).unwrap_or_else(|e| panic!("{name}: {e}"));
+    assert_eq!(s.steps, 30_001, "{name}");
+    assert!(
+        s.final_error <= bound,
+        "{name}: final error {:e} > {bound:e}",
+        s.final_error
+    );
+}

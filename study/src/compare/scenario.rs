@@ -414,7 +414,8 @@ mod tests {
                 .map(|v| v.name),
         );
         assert_eq!(names, rules);
-        // The list `dobc compare --help` has always shown, in its order.
+        // The list `dobc compare --help` has always shown, in its order,
+        // then the kinds of issue 23 (second-order families, baselines).
         assert_eq!(
             names,
             [
@@ -426,10 +427,15 @@ mod tests {
                 "smc-exponential",
                 "sta",
                 "ntsm",
-                "ism"
+                "ism",
+                "twisting",
+                "qc-smc",
+                "fixed-time",
+                "pid",
+                "lqr"
             ]
         );
-        let err = resolve("controller", CONTROLLERS, &["pid".to_string()]).unwrap_err();
+        let err = resolve("controller", CONTROLLERS, &["h-infinity".to_string()]).unwrap_err();
         let CompareError::UnknownVariant { known, .. } = &err else {
             panic!("{err}")
         };
