@@ -453,32 +453,6 @@ pub enum ControllerSpec {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         bound_estimator: Option<BoundEstimatorSpec>,
     },
-    /// The PID baseline (method §10.7) on ε = x_d1 − x1:
-    /// u = sat(K_p ε + I + K_d ε̇, ±u_max), İ = K_i ε + (u − v)/T_t.
-    Pid {
-        /// K_p ≥ 0.
-        kp: f64,
-        /// K_i ≥ 0.
-        ki: f64,
-        /// K_d ≥ 0.
-        kd: f64,
-        /// The actuator limit |u| ≤ u_max > 0 (absent: no limit).
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        u_max: Option<f64>,
-        /// The back-calculation time T_t > 0 (method §10.7; absent: no
-        /// anti-windup). Needs `u_max`.
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        tracking_time: Option<f64>,
-    },
-    /// The LQR baseline (method §10.6): u = −Kᵀ(x − x_d) + u_ff, K from the
-    /// Riccati equation of the plant linearised at x* = 0, u* = 0 with
-    /// Q = diag(`state_weights`) and R = `input_weight`.
-    Lqr {
-        /// The diagonal of Q (each ≥ 0).
-        state_weights: Vec<f64>,
-        /// R > 0.
-        input_weight: f64,
-    },
     /// The twisting controller (Levant 1993; method §10.8) on σ = x1 − x_d1.
     Twisting {
         /// r1 > r2.
@@ -515,6 +489,32 @@ pub enum ControllerSpec {
         switching: SwitchingSpec,
         /// Threshold on |g1_n| below which control authority is lost.
         min_gain: f64,
+    },
+    /// The PID baseline (method §10.7) on ε = x_d1 − x1:
+    /// u = sat(K_p ε + I + K_d ε̇, ±u_max), İ = K_i ε + (u − v)/T_t.
+    Pid {
+        /// K_p ≥ 0.
+        kp: f64,
+        /// K_i ≥ 0.
+        ki: f64,
+        /// K_d ≥ 0.
+        kd: f64,
+        /// The actuator limit |u| ≤ u_max > 0 (absent: no limit).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        u_max: Option<f64>,
+        /// The back-calculation time T_t > 0 (method §10.7; absent: no
+        /// anti-windup). Needs `u_max`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        tracking_time: Option<f64>,
+    },
+    /// The LQR baseline (method §10.6): u = −Kᵀ(x − x_d) + u_ff, K from the
+    /// Riccati equation of the plant linearised at x* = 0, u* = 0 with
+    /// Q = diag(`state_weights`) and R = `input_weight`.
+    Lqr {
+        /// The diagonal of Q (each ≥ 0).
+        state_weights: Vec<f64>,
+        /// R > 0.
+        input_weight: f64,
     },
 }
 

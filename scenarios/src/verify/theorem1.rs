@@ -317,7 +317,8 @@ pub fn verify_scenario<const NS: usize>(
             ControllerSpec::OpenLoop => "it has no sliding-mode controller (open loop), so no Lyapunov claim is made",
             _ => {
                 "Theorem 1's check is implemented for eq. (14) on the linear surface (kind = \"smc\"); \
-                  the integral and terminal surfaces are not checked by `dobc verify`"
+                  the integral, terminal and fixed-time surfaces, twisting, quasi-continuous control and \
+                  the PID and LQR baselines are not checked by `dobc verify`"
             }
         }));
     };
