@@ -190,3 +190,27 @@ fn the_rules_refuse_what_they_do_not_fit() {
         );
     }
 }
+
+#[test]
+fn the_pid_with_its_poles_at_minus_c1_loses_the_pole() {
+    // The negative case of the pid rule (method §10.5): poles at −c1 = −1
+    // instead of −3c1. On the linearisation (eq. 39 at x = 0: a21 = g/den,
+    // b2 = 1/((mc + m) den), den = l (4/3 − m/(mc + m))) the gains are
+    // kp = (3 + a21)/b2, ki = 1/b2, kd = 3/b2; the reference and d drive e
+    // through s/(s + 1)³, gain 0.35 at ω = 1, into the nonlinear range,
+    // where the loop is lost: the final error is above 1 rad (measured
+    // 2.88), while the rule's own gains end below 0.12.
+    let den = 0.5 * (4.0 / 3.0 - 0.1 / 1.1);
+    let (a21, b2) = (9.8 / den, 1.0 / (1.1 * den));
+    let mut spec = designed("pid");
+    spec.controller = ControllerSpec::Pid {
+        kp: (3.0 + a21) / b2,
+        ki: 1.0 / b2,
+        kd: 3.0 / b2,
+        u_max: None,
+        tracking_time: None,
+    };
+    let s = dobc_scenarios::run(&spec, 100, &mut common::Rows::default()).unwrap();
+    assert!(s.final_error > 1.0, "{:e}", s.final_error);
+    assert!((1.0_f64 + 1.0).powf(-1.5) > 0.35 && (1.0_f64 + 1.0).powf(-1.5) < 0.355);
+}

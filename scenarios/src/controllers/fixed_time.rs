@@ -86,3 +86,18 @@ fn design(spec: &mut ScenarioSpec, _d: &ObserverDesign) -> Result<String, String
         d.eta
     ))
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use dobc_controllers::FixedTimeSurface;
+
+    #[test]
+    fn the_rule_s_surface_settles_within_four_over_c1() {
+        // method §10.5: α = β = 2c1, p = 3/4, q = 5/4 give T_max = 4/c1.
+        for c1 in [0.5_f64, 1.0, 2.0] {
+            let s = FixedTimeSurface::new(2.0 * c1, 2.0 * c1, 0.75, 1.25).unwrap();
+            assert!((s.settling_time_bound() - 4.0 / c1).abs() <= 1e-12 * 4.0 / c1, "{c1}");
+        }
+    }
+}

@@ -114,3 +114,37 @@ fn design(spec: &mut ScenarioSpec, _d: &ObserverDesign) -> Result<String, String
     };
     Ok(text)
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    #[test]
+    fn the_rule_s_weights_put_a_double_integrator_s_poles_at_minus_c1() {
+        // method §10.5: Q = diag(c1⁴, 2c1²), R = 1 on ẍ = u give K = (c1², 2c1).
+        let a = SMatrix::<f64, 2, 2>::new(0.0, 1.0, 0.0, 0.0);
+        let b = SVector::<f64, 2>::new(0.0, 1.0);
+        for c1 in [0.5_f64, 1.0, 3.0] {
+            let q = SMatrix::<f64, 2, 2>::from_diagonal(&SVector::<f64, 2>::new(c1.powi(4), 2.0 * c1 * c1));
+            let k = lqr(&a, &b, &q, 1.0).unwrap().gain;
+            // The CARE solve's residual is at rounding (dobc-design's tests).
+            assert!((k[0] - c1 * c1).abs() <= 1e-9 * c1 * c1, "{c1}: {k}");
+            assert!((k[1] - 2.0 * c1).abs() <= 1e-9 * c1, "{c1}: {k}");
+        }
+    }
+
+    #[test]
+    fn the_pendulum_s_linearisation_at_the_origin_is_the_closed_form() {
+        // Eq. (39) at x = 0: a21 = g/(l(4/3 − m/(mc + m))),
+        // b2 = 1/((mc + m) l (4/3 − m/(mc + m))).
+        let lin = paper_linearisation(&crate::canonical("pendulum-tracking").unwrap()).unwrap();
+        let den = 0.5 * (4.0 / 3.0 - 0.1 / 1.1);
+        assert!((lin.a[(1, 0)] - 9.8 / den).abs() <= 1e-12 * 9.8 / den);
+        assert!((lin.b[1] - 1.0 / (1.1 * den)).abs() <= 1e-12 / (1.1 * den));
+        assert_eq!(
+            (lin.a[(0, 0)], lin.a[(0, 1)], lin.a[(1, 1)], lin.b[0]),
+            (0.0, 1.0, 0.0, 0.0)
+        );
+    }
+}

@@ -50,3 +50,19 @@ fn design(spec: &mut ScenarioSpec, _d: &ObserverDesign) -> Result<String, String
     };
     Ok(format!("alpha = {}", 10.0 * d.eta))
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use dobc_controllers::QuasiContinuous;
+
+    #[test]
+    fn the_rule_s_gain_admits_the_stated_observer_error() {
+        // method §10.5: α = 10 meets the condition for C < 1.35, and no α ≤ 2
+        // meets it even for C = 0.
+        let law = QuasiContinuous::new(10.0).unwrap();
+        assert!(law.meets_condition(1.34, 1.0));
+        assert!(!law.meets_condition(1.36, 1.0));
+        assert!(!QuasiContinuous::new(2.0).unwrap().meets_condition(0.0, 1.0));
+    }
+}

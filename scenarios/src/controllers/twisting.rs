@@ -49,3 +49,19 @@ fn design(spec: &mut ScenarioSpec, _d: &ObserverDesign) -> Result<String, String
     };
     Ok(format!("r1 = {}, r2 = {}", 2.0 * d.eta, d.eta))
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use dobc_controllers::Twisting;
+
+    #[test]
+    fn the_rule_s_gains_meet_levant_s_condition_exactly_below_eta() {
+        // method §10.5: r1 = 2η, r2 = η meets the condition iff C < η.
+        for eta in [0.5, 1.0, 3.0] {
+            let law = Twisting::new(2.0 * eta, eta).unwrap();
+            assert!(law.meets_condition(0.99 * eta, 1.0, 1.0), "{eta}");
+            assert!(!law.meets_condition(1.01 * eta, 1.0, 1.0), "{eta}");
+        }
+    }
+}
