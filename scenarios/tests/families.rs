@@ -130,8 +130,9 @@ fn a_bad_value_of_each_kind_is_refused_naming_its_key_and_line() {
 /// RK4, h = 10⁻³), with where its bound comes from. C = 0.269 bounds the
 /// observer error |g d̃| after the NDO's transient (`dobc compare
 /// pendulum-tracking`'s max |d̃| over t > 5 s: 2.6874e-1). Measured
-/// (debug build, this machine): twisting 2.668e-8, qc-smc 3.899e-7,
-/// fixed-time 2.378e-6, lqr 2.228e-3, pid 4.022e-2.
+/// (the last row of `dobc compare`'s records, debug build): twisting
+/// 3.343e-4, qc-smc 8.513e-5, fixed-time 1.853e-4, lqr 2.643e-2, pid
+/// 4.169e-2 (the error is mostly e2 in all but the PID's).
 /// - twisting, qc-smc: a 2-sliding mode sampled with step h keeps σ within
 ///   O(h²) and σ̇ within O(h) (Levant 2003), the O(h) constant at most the
 ///   largest |σ̈| = |v| + C: r1 + r2 + C = 3.27 (twisting), α + C = 10.27
@@ -198,8 +199,9 @@ fn the_pid_with_its_poles_at_minus_c1_loses_the_pole() {
     // b2 = 1/((mc + m) den), den = l (4/3 − m/(mc + m))) the gains are
     // kp = (3 + a21)/b2, ki = 1/b2, kd = 3/b2; the reference and d drive e
     // through s/(s + 1)³, gain 0.35 at ω = 1, into the nonlinear range,
-    // where the loop is lost: the final error is above 1 rad (measured
-    // 2.88), while the rule's own gains end below 0.12.
+    // where the loop is lost: the final error is above 1 rad (measured:
+    // |e1| = 2.88 at the end, `dobc compare`'s final |e|), while the
+    // rule's own gains end below 0.12.
     let den = 0.5 * (4.0 / 3.0 - 0.1 / 1.1);
     let (a21, b2) = (9.8 / den, 1.0 / (1.1 * den));
     let mut spec = designed("pid");
