@@ -51,8 +51,8 @@ pub use sampling::{MAX_SEED, SampledParts, sampled_parts};
 pub use spec::*;
 pub use spec_controller::{
     BuiltController, SpecAdaptive, SpecAdaptive10, SpecAdaptive10State, SpecAdaptive25, SpecAdaptive25State,
-    SpecAdaptiveState, SpecBoundEstimator, SpecChainController, SpecController, SpecControllerState,
-    SpecStatefulController, SpecStaticState,
+    SpecAdaptiveState, SpecBaselineController, SpecBoundEstimator, SpecChainController, SpecController,
+    SpecControllerState, SpecStatefulController, SpecStaticState,
 };
 pub use spec_observer::{MAX_SPEC_OBSERVER_STATES, SpecObserver, SpecObserverState};
 pub use spec_plant::SpecPlant;

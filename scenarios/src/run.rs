@@ -1,7 +1,7 @@
 //! Turning a [`ScenarioSpec`] into a typed closed loop and running it.
 
 use crate::build::{N, SpecDisturbance, SpecInputUncertainty, SpecModelError, SpecReference, vector};
-use crate::spec_controller::{BuiltController, SpecController};
+use crate::spec_controller::{BuiltController, SpecBaselineController, SpecController};
 use crate::spec_observer::SpecObserver;
 use crate::spec_plant::SpecPlant;
 use crate::summary::Summary;
@@ -27,13 +27,16 @@ pub type SpecTruth<T, P = SpecPlant<T>, Df = SpecModelError<T>> =
 /// The closed loop a scenario builds in scalar type `T` for any observer
 /// but the NDO: plant, observer and controller are chosen at run time
 /// ([`SpecPlant`], [`SpecObserver`], and `C`: [`SpecController`],
+/// [`SpecBaselineController`](crate::SpecBaselineController),
 /// [`SpecStatefulController`](crate::SpecStatefulController),
 /// [`SpecAdaptive10`](crate::SpecAdaptive10) or
 /// [`SpecAdaptive25`](crate::SpecAdaptive25)). With the NDO the observer is
 /// the typed [`dobc_observers::Ndo`] instead (the paper's loops, kept free of
-/// the observer's dispatch). So the runner compiles eight loops per scalar
-/// type (two observer types × one per controller enum, by state size), not
-/// one per combination. (The arm's loops, of 3 states, are
+/// the observer's dispatch), but with the laws compared against the
+/// paper's ([`SpecBaselineController`](crate::SpecBaselineController),
+/// always with `SpecObserver`). So the runner compiles nine loops per
+/// scalar type (two observer types × four controller enums, and one for
+/// the compared laws), not one per combination. (The arm's loops, of 3 states, are
 /// `ClosedLoop<3, SpecTruth<T, SingleLinkArm<T>, NoModelError>, _,
 /// SpecChainController<T, 3>, SpecReference<T, 3>>`, with the typed NDO or
 /// [`SpecObserver<T, 3>`]: two more per scalar type.)
@@ -357,14 +360,22 @@ impl<T: Scalar, V: PaperVisitor<T>> Parts<'_, T, V, N> {
         let reference = SpecReference::<T>::new(&self.spec.reference)?;
         // SpecPlant is Copy: `truth` holds its own.
         let controller = controllers::spec_controller::<T>(&self.spec.controller, &plant)?;
-        // The NDO keeps its own loop type: through `SpecObserver` its
-        // dispatch costs the data-driven path 271 instructions per RK4 step
-        // (docs/performance.md); eight loops per scalar instead of four.
+        if let SpecObserver::Ndo(ndo) = &observer {
+            check_observer_gain(ndo.gain(), &self.x0, truth.nominal())?;
+        }
+        // The laws compared against the paper's run with the run-time
+        // observer, the NDO's too: one loop type for them, not two (the
+        // build; their cost per step is no contract).
+        let controller = match controller {
+            BuiltController::Baseline(c) => return V::Controllers::with_baseline(self, truth, observer, c, reference),
+            other => other,
+        };
+        // The NDO keeps its own loop type with the paper's laws: through
+        // `SpecObserver` its dispatch costs the data-driven path 271
+        // instructions per RK4 step (docs/performance.md); nine loops per
+        // scalar instead of five.
         match observer {
-            SpecObserver::Ndo(ndo) => {
-                check_observer_gain(ndo.gain(), &self.x0, truth.nominal())?;
-                V::Controllers::with_controller(self, truth, ndo, controller, reference)
-            }
+            SpecObserver::Ndo(ndo) => V::Controllers::with_controller(self, truth, ndo, controller, reference),
             other => V::Controllers::with_controller(self, truth, other, controller, reference),
         }
     }
@@ -383,7 +394,9 @@ impl<T: Scalar, V: PaperVisitor<T>> Parts<'_, T, V, N> {
 /// spec_controller.rs): one closed loop per enum in the set, and a
 /// controller outside it is an error naming `controller.kind`.
 pub(crate) trait ControllerSet {
-    /// Builds the loop of `controller` and hands it to the visitor.
+    /// Builds the loop of `controller` and hands it to the visitor (a
+    /// [`BuiltController::Baseline`] goes through
+    /// [`ControllerSet::with_baseline`] instead).
     fn with_controller<T: Scalar, V: PaperVisitor<T>, O: DisturbanceObserver<T, N>>(
         parts: Parts<'_, T, V, N>,
         truth: SpecTruth<T>,
@@ -391,6 +404,21 @@ pub(crate) trait ControllerSet {
         controller: BuiltController<T>,
         reference: SpecReference<T>,
     ) -> Result<V::Output, ScenarioError>;
+
+    /// Builds the loop of a law compared against the paper's, always with
+    /// the run-time observer, and hands it to the visitor.
+    fn with_baseline<T: Scalar, V: PaperVisitor<T>>(
+        parts: Parts<'_, T, V, N>,
+        truth: SpecTruth<T>,
+        observer: SpecObserver<T>,
+        controller: SpecBaselineController<T>,
+        reference: SpecReference<T>,
+    ) -> Result<V::Output, ScenarioError>;
+}
+
+/// The error of a law outside a visitor's [`ControllerSet`].
+fn outside_the_set(what: &str) -> ScenarioError {
+    ScenarioError::invalid("controller.kind", format!("the check is for {what}"))
 }
 
 /// Every controller enum: what a [`LoopVisitor`] is built for.
@@ -409,7 +437,20 @@ impl ControllerSet for EveryController {
             BuiltController::Stateful(c) => parts.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
             BuiltController::Adaptive10(c) => parts.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
             BuiltController::Adaptive25(c) => parts.finish_paper(ClosedLoop::new(truth, observer, c, reference)),
+            // Not reached: `with_paper_plant` hands these to `with_baseline`
+            // (here they would compile a loop per observer type).
+            BuiltController::Baseline(_) => return Err(outside_the_set("the laws of the paper's loops")),
         })
+    }
+
+    fn with_baseline<T: Scalar, V: PaperVisitor<T>>(
+        parts: Parts<'_, T, V, N>,
+        truth: SpecTruth<T>,
+        observer: SpecObserver<T>,
+        controller: SpecBaselineController<T>,
+        reference: SpecReference<T>,
+    ) -> Result<V::Output, ScenarioError> {
+        Ok(parts.finish_paper(ClosedLoop::new(truth, observer, controller, reference)))
     }
 }
 
@@ -429,11 +470,20 @@ impl ControllerSet for AdaptiveController {
         match controller {
             BuiltController::Adaptive10(c) => Ok(parts.finish_paper(ClosedLoop::new(truth, observer, c, reference))),
             BuiltController::Adaptive25(c) => Ok(parts.finish_paper(ClosedLoop::new(truth, observer, c, reference))),
-            BuiltController::Static(_) | BuiltController::Stateful(_) => Err(ScenarioError::invalid(
-                "controller.kind",
-                "the check is for eq. (25)'s controller: use \"adaptive\"",
-            )),
+            BuiltController::Static(_) | BuiltController::Baseline(_) | BuiltController::Stateful(_) => {
+                Err(outside_the_set("eq. (25)'s controller: use \"adaptive\""))
+            }
         }
+    }
+
+    fn with_baseline<T: Scalar, V: PaperVisitor<T>>(
+        _parts: Parts<'_, T, V, N>,
+        _truth: SpecTruth<T>,
+        _observer: SpecObserver<T>,
+        _controller: SpecBaselineController<T>,
+        _reference: SpecReference<T>,
+    ) -> Result<V::Output, ScenarioError> {
+        Err(outside_the_set("eq. (25)'s controller: use \"adaptive\""))
     }
 }
 

@@ -337,6 +337,19 @@ dispatched_controller! {
         Smc(SmcController<LinearSurface<T, N>, ReachingLaw<T>, T>),
         /// Eq. (14) on the nonsingular terminal surface.
         Ntsm(SmcController<NonsingularTerminalSurface<T>, ReachingLaw<T>, T>),
+    }
+    state SpecStaticState
+}
+
+dispatched_controller! {
+    [] [] N;
+    /// The static laws a scenario compares the paper's against, for its
+    /// 2-state plants: the LQR baseline, the second-order families and the
+    /// fixed-time surface, dispatched at run time. An enum (and a loop
+    /// type) of their own: in [`SpecController`] their arms made every
+    /// stage of the paper's static laws dearer (1 809.9 → 1 960.9
+    /// instructions per RK4 step on pendulum-tracking; docs/performance.md).
+    SpecBaselineController {
         /// The LQR baseline (method §10.6).
         Lqr(LqrController<T, N>),
         /// The twisting controller (method §10.8).
@@ -438,9 +451,11 @@ dispatched_controller! {
 /// closed loop per variant.
 #[derive(Debug, Clone)]
 pub enum BuiltController<T: Scalar> {
-    /// No state: open loop, eq. (14) on the linear, terminal or fixed-time
-    /// surface, LQR, twisting, quasi-continuous.
+    /// No state: open loop, eq. (14) on the linear or terminal surface.
     Static(SpecController<T>),
+    /// No state, the laws compared against the paper's: LQR, twisting,
+    /// quasi-continuous, eq. (14) on the fixed-time surface.
+    Baseline(SpecBaselineController<T>),
     /// One state component: eq. (14) on the integral surface,
     /// super-twisting, PID.
     Stateful(SpecStatefulController<T>),

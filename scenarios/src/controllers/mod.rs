@@ -61,7 +61,9 @@ mod smc;
 mod sta;
 mod twisting;
 
-use crate::spec_controller::{BuiltController, SpecChainController, SpecController, SpecStatefulController};
+use crate::spec_controller::{
+    BuiltController, SpecBaselineController, SpecChainController, SpecController, SpecStatefulController,
+};
 use crate::spec_plant::SpecPlant;
 use crate::{ControllerSpec, ObserverDesign, ScenarioError, ScenarioSpec};
 use dobc_core::Scalar;
@@ -152,11 +154,13 @@ pub(crate) fn spec_controller<T: Scalar>(
         ControllerSpec::Sta { .. } => BuiltController::Stateful(SpecStatefulController::Sta(sta::build(spec)?)),
         ControllerSpec::Adaptive { .. } => return adaptive::build(spec),
         ControllerSpec::Pid { .. } => BuiltController::Stateful(SpecStatefulController::Pid(pid::build(spec)?)),
-        ControllerSpec::Lqr { .. } => BuiltController::Static(SpecController::Lqr(lqr::build(spec, plant)?)),
-        ControllerSpec::Twisting { .. } => BuiltController::Static(SpecController::Twisting(twisting::build(spec)?)),
-        ControllerSpec::QcSmc { .. } => BuiltController::Static(SpecController::QcSmc(qc_smc::build(spec)?)),
+        ControllerSpec::Lqr { .. } => BuiltController::Baseline(SpecBaselineController::Lqr(lqr::build(spec, plant)?)),
+        ControllerSpec::Twisting { .. } => {
+            BuiltController::Baseline(SpecBaselineController::Twisting(twisting::build(spec)?))
+        }
+        ControllerSpec::QcSmc { .. } => BuiltController::Baseline(SpecBaselineController::QcSmc(qc_smc::build(spec)?)),
         ControllerSpec::FixedTime { .. } => {
-            BuiltController::Static(SpecController::FixedTime(fixed_time::build(spec)?))
+            BuiltController::Baseline(SpecBaselineController::FixedTime(fixed_time::build(spec)?))
         }
     })
 }
