@@ -64,6 +64,7 @@
 //! | [`approximators`] | `dobc-approximators` | RBF networks |
 //! | [`io`] | `dobc-io` | row sinks, CSV, atomic output |
 //! | [`study`] | `dobc-study` | compare and sweep on any loop, metrics |
+//! | [`design`] | `dobc-design` | off-line design: the LQR gain, the stabilisability test, the linearisation (method §10.6) |
 //! | `validation` | `dobc-validation` | the claim checker (feature `verify`) |
 //!
 //! The facade is std-only; the `no_std` crates are used directly for a
@@ -72,6 +73,7 @@
 pub use dobc_approximators as approximators;
 pub use dobc_controllers as controllers;
 pub use dobc_core as core;
+pub use dobc_design as design;
 pub use dobc_io as io;
 pub use dobc_observers as observers;
 pub use dobc_plants as plants;
